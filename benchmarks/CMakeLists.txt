@@ -1,0 +1,6 @@
+# Benchmark harness (libopt_bench) and Google Benchmark micro-benchmarks.
+foreach(part harness micro)
+  if(EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/${part}/CMakeLists.txt")
+    add_subdirectory(${part})
+  endif()
+endforeach()

@@ -1,0 +1,57 @@
+#pragma once
+// Strict reading of a driver's TOML config file: every key must be known,
+// of the right type and in range, or a ConfigError names it. Defaults are
+// the caller's: a key missing from the file keeps the built-in value.
+
+#include <optional>
+#include <set>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include <toml++/toml.h>
+
+namespace driver {
+
+// A user mistake in the command line or config file (exit code 2).
+class ConfigError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+class Config {
+ public:
+  // Empty config: every read returns its default.
+  Config() = default;
+  // Parses `path`; throws ConfigError when missing or malformed.
+  static Config load(const std::string& path);
+  static Config parse(const std::string& text, const std::string& source = "<string>");
+
+  // Each reader overwrites `value` when `key` (dotted path) is present and
+  // valid, and throws ConfigError naming the key otherwise. Ranges are closed.
+  void read(const std::string& key, double& value,
+            double min = -1e300, double max = 1e300);
+  void read_positive(const std::string& key, double& value);
+  void read(const std::string& key, int& value, int min = -1000000000, int max = 1000000000);
+  void read(const std::string& key, bool& value);
+  void read(const std::string& key, std::string& value,
+            const std::vector<std::string>& allowed = {});
+  void read(const std::string& key, std::vector<double>& value,
+            std::optional<std::size_t> size = std::nullopt);
+  // True if `key` is present (marks it as known).
+  bool has(const std::string& key);
+  // Throws ConfigError listing keys that no reader asked for.
+  void reject_unknown_keys() const;
+
+  const std::string& source() const { return source_; }
+
+ private:
+  const toml::node* find(const std::string& key);
+  [[noreturn]] void fail(const std::string& key, const std::string& what) const;
+
+  toml::table table_;
+  std::string source_;
+  std::set<std::string> known_;
+};
+
+}  // namespace driver

@@ -1,0 +1,15 @@
+# libopt::core — the generic multi-phase optimal-control layer. Depends on Eigen only.
+add_library(libopt_core
+  src/status.cc
+)
+add_library(libopt::core ALIAS libopt_core)
+set_target_properties(libopt_core PROPERTIES EXPORT_NAME core OUTPUT_NAME libopt_core)
+target_include_directories(libopt_core PUBLIC
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+target_link_libraries(libopt_core PUBLIC Eigen3::Eigen)
+target_compile_features(libopt_core PUBLIC cxx_std_17)
+install(TARGETS libopt_core EXPORT liboptTargets
+  ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
+  LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
+install(DIRECTORY include/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
