@@ -1,6 +1,13 @@
 # libopt::core — the generic multi-phase optimal-control layer. Depends on Eigen only.
 add_library(libopt_core
   src/status.cc
+  src/autodiff_support.cc
+  src/ocp.cc
+  src/scaling.cc
+  src/mpbvp.cc
+  src/indirect.cc
+  src/indirect_control.cc
+  src/indirect_trajectory.cc
 )
 add_library(libopt::core ALIAS libopt_core)
 set_target_properties(libopt_core PROPERTIES EXPORT_NAME core OUTPUT_NAME libopt_core)

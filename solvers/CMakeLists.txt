@@ -2,7 +2,7 @@
 # is its own target (libopt::<module>) that depends on libopt::core; no
 # external library's headers leak into another module's public headers.
 include(LiboptModule)
-foreach(module riccati simulation nlopt sparse_lu collocation shooting continuation direct)
+foreach(module riccati simulation nlopt newton collocation shooting continuation direct)
   if(EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/${module}/CMakeLists.txt")
     add_subdirectory(${module})
   endif()

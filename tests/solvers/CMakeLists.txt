@@ -1,4 +1,4 @@
-foreach(module riccati simulation nlopt sparse_lu collocation shooting continuation direct)
+foreach(module riccati simulation nlopt newton collocation shooting continuation direct)
   if(EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/${module}/CMakeLists.txt")
     add_subdirectory(${module})
   endif()

@@ -1,0 +1,142 @@
+#pragma once
+// The indirect path: from an OcpProblem statement alone, generate the
+// necessary conditions of the minimum principle as an MPBVP.
+//
+// Per phase, y = (x̃, λ̃) in scaled variables (see scaling.h) and
+//   H̃ = L̃ + λ̃ᵀ f̃,   x̃' = f̃,   λ̃' = −∂H̃/∂x̃,   u* = argmin_{u admissible} H̃,
+// on τ ∈ [0, 1] with t̃ = t̃_k + τ (t̃_{k+1} − t̃_k). At each event e, with
+// Φ_e = φ̃_e + ν̃_eᵀ ψ̃_e and the multipliers ν̃_e as unknowns:
+//   ψ̃_e = 0,
+//   λ̃(t_e⁻) − ∂Φ_e/∂x̃⁻ = 0                  (e > 0: transversality / jump)
+//   λ̃(t_e⁺) + ∂Φ_e/∂x̃⁺ = 0                  (e < N)
+//   H̃(t_e⁻) − H̃(t_e⁺) + ∂Φ_e/∂t̃_e = 0        (if t_e is free)
+// with H̃(t_0⁻) = H̃(t_N⁺) = 0. The Jacobians are exact: second derivatives
+// come from AD and du*/d(x, λ, t) from the implicit-function theorem
+// (−H_uu⁻¹ H_u(x,λ,t) on free controls, zero on controls at a bound).
+//
+// Parameters P = [free event times (scaled, in event order); ν̃_0; …; ν̃_N].
+
+#include <memory>
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "libopt/mpbvp.h"
+#include "libopt/ocp.h"
+#include "libopt/scaling.h"
+
+namespace libopt {
+
+struct ControlSolveOptions {
+  int max_iterations = 40;
+  // Newton stops when the step is below step_tolerance·(1 + |u|).
+  double step_tolerance = 1e-14;
+  // Angle controls: points sampled on the circle when Newton from the
+  // start point fails or ends on a maximum.
+  int circle_samples = 36;
+  // Smallest eigenvalue of H_uu (free controls) accepted as a minimum.
+  double min_curvature = 0.0;
+};
+
+struct IndirectOptions {
+  ControlSolveOptions control;
+};
+
+// H̃ minimised over the admissible controls at one point (scaled variables).
+struct ControlSolution {
+  bool ok = false;
+  std::string error;
+  Eigen::VectorXd u;
+  double H = 0.0;
+  Eigen::MatrixXd Huu;         // at u
+  std::vector<bool> at_bound;  // control i held at a bound
+  int iterations = 0;
+};
+
+// Physical trajectory of a solution (per phase, on the solution mesh).
+struct PhaseTrajectory {
+  Eigen::VectorXd t;        // s
+  Eigen::MatrixXd x;        // states × nodes, physical
+  Eigen::MatrixXd lambda;   // physical costates (∂J/∂x)
+  Eigen::MatrixXd u;        // controls × nodes
+  Eigen::VectorXd H;        // scaled Hamiltonian H̃ (cost rate O(1))
+  Eigen::VectorXd Huu_min;  // smallest eigenvalue of H̃_uu on free controls
+};
+
+struct OcpTrajectory {
+  std::vector<PhaseTrajectory> phases;
+  Eigen::VectorXd event_times;             // s
+  std::vector<Eigen::VectorXd> multipliers;  // ν̃ per event (scaled)
+  double max_abs_hamiltonian = 0.0;        // max |H̃| over all nodes
+  double min_hamiltonian_curvature = 0.0;  // min over nodes of Huu_min
+  bool ok = true;
+  std::string error;
+};
+
+// Initial guess per phase in physical units; the costate guess is scaled.
+struct PhaseGuess {
+  Eigen::VectorXd tau;      // mesh on [0, 1]
+  Eigen::MatrixXd x;        // physical states × tau.size()
+  Eigen::VectorXd lambda;   // constant scaled costate λ̃ (empty: zeros)
+};
+
+class IndirectMpbvp final : public Mpbvp {
+ public:
+  // Validates `problem` (throws std::invalid_argument with its message when
+  // invalid) and generates the MPBVP. The problem must outlive this object.
+  IndirectMpbvp(const OcpProblem& problem, IndirectOptions options = {});
+
+  int num_phases() const override { return problem_.num_phases(); }
+  int dimension(int phase) const override { return 2 * problem_.num_states(phase); }
+  int num_parameters() const override { return num_parameters_; }
+  bool rhs(int phase, double tau, const Eigen::Ref<const Eigen::VectorXd>& y,
+           const Eigen::VectorXd& parameters, Eigen::VectorXd& F, Eigen::MatrixXd* dF_dy,
+           Eigen::MatrixXd* dF_dp, std::string* error) const override;
+  bool boundary(const std::vector<Eigen::VectorXd>& y_start,
+                const std::vector<Eigen::VectorXd>& y_end, const Eigen::VectorXd& parameters,
+                Eigen::VectorXd& g, BoundaryJacobian* jacobian,
+                std::string* error) const override;
+  std::string residual_name(int row) const override;
+  std::string parameter_name(int index) const override;
+  std::string component_name(int phase, int i) const override;
+
+  // Layout of P.
+  int time_parameter(int event) const { return time_index_[event]; }  // −1: fixed
+  int multiplier_offset(int event) const { return nu_offset_[event]; }
+  // Scaled time of `event` given P.
+  double scaled_event_time(int event, const Eigen::VectorXd& parameters) const;
+
+  // Minimises H̃ at one point of phase k (scaled variables).
+  ControlSolution solve_control(int phase, double t, const Eigen::VectorXd& x,
+                                const Eigen::VectorXd& lambda) const;
+
+  // Builds an MPBVP guess from physical state guesses, constant scaled
+  // costate guesses, event-time guesses from the problem and ν̃ = 0.
+  MpbvpSolution make_guess(const std::vector<PhaseGuess>& phases) const;
+  // Physical trajectory (controls, H̃) of an MPBVP solution on its mesh.
+  OcpTrajectory trajectory(const MpbvpSolution& solution) const;
+
+  const OcpProblem& problem() const { return problem_; }
+  const ScaledPhase& scaled_phase(int k) const { return phases_[k]; }
+
+ private:
+  struct Row {
+    int event;
+    std::string what;
+  };
+  // Phase-k Hamiltonian, its gradient in (x̃, λ̃, t̃) and f̃ at the optimal control.
+  bool hamiltonian_at(int phase, double t, const Eigen::VectorXd& x, const Eigen::VectorXd& lambda,
+                      double* H, Eigen::RowVectorXd* dH_dx, Eigen::VectorXd* f, double* dH_dt,
+                      std::string* error) const;
+
+  const OcpProblem& problem_;
+  IndirectOptions options_;
+  std::vector<ScaledPhase> phases_;
+  std::vector<ScaledEvent> events_;
+  std::vector<int> time_index_, nu_offset_;
+  int num_parameters_ = 0;
+  std::vector<Row> rows_;
+};
+
+}  // namespace libopt

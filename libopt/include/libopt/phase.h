@@ -1,0 +1,256 @@
+#pragma once
+// One phase of a multi-phase optimal-control problem, as the user states it:
+// dynamics x' = f(t, x, u, p), running cost L(t, x, u, p) and path
+// constraints g(t, x, u, p) <= 0, written once as templates over the scalar
+// type. make_phase() wraps such a statement into a PhaseModel that
+// evaluates values, first and second derivatives by automatic
+// differentiation. Nothing here knows about costates or solvers.
+//
+// A user phase is any copyable type with
+//   int num_states() const;  int num_controls() const;
+//   template <class T> void dynamics(const T& t, const Vec<T>& x,
+//       const Vec<T>& u, const Vec<T>& p, Vec<T>& dxdt) const;
+// and optionally
+//   template <class T> T running_cost(t, x, u, p) const;           // L
+//   int num_path_constraints() const;
+//   template <class T> void path_constraints(t, x, u, p, Vec<T>& g) const;
+//   bool control_guess(double t, const Eigen::VectorXd& x,
+//       const Eigen::VectorXd& lambda, const Eigen::VectorXd& p,
+//       Eigen::VectorXd& u) const;   // closed-form hook for the indirect
+//                                    // path's control solve (a start point)
+
+#include <memory>
+#include <string>
+#include <type_traits>
+#include <utility>
+
+#include <Eigen/Core>
+
+#include "libopt/autodiff.h"
+
+namespace libopt {
+
+// Which inputs a derivative evaluation differentiates.
+enum class PhaseVariables {
+  kAll,       // w = (x, u, t, p), in that order
+  kControls,  // w = u
+};
+
+enum class DerivativeOrder { kValue, kFirst, kSecond };
+
+// Weights of the scalar S = w_L L + w_fᵀ f + w_gᵀ g whose Hessian a
+// second-order evaluation returns (e.g. S = H with w_L = 1, w_f = λ).
+struct PhaseWeights {
+  double running_cost = 0.0;
+  Eigen::VectorXd dynamics;          // size num_states (empty: zero)
+  Eigen::VectorXd path_constraints;  // size num_path_constraints (empty: zero)
+};
+
+// Results of a phase evaluation; derivative columns follow PhaseVariables.
+struct PhaseEvaluation {
+  Eigen::VectorXd f;             // dynamics
+  Eigen::MatrixXd df;            // ∂f/∂w
+  double L = 0.0;                // running cost
+  Eigen::RowVectorXd dL;         // ∂L/∂w
+  Eigen::VectorXd g;             // path constraints (g <= 0)
+  Eigen::MatrixXd dg;            // ∂g/∂w
+  Eigen::MatrixXd hessian;       // ∂²S/∂w² for the weights given
+  bool finite = true;            // false if any output is NaN or Inf
+};
+
+class PhaseModel {
+ public:
+  virtual ~PhaseModel() = default;
+  virtual int num_states() const = 0;
+  virtual int num_controls() const = 0;
+  virtual int num_path_constraints() const = 0;
+  virtual bool has_running_cost() const = 0;
+  // Number of differentiated variables for `vars` with `num_parameters` static parameters.
+  int num_variables(PhaseVariables vars, int num_parameters) const {
+    return vars == PhaseVariables::kControls
+               ? num_controls()
+               : num_states() + num_controls() + 1 + num_parameters;
+  }
+  // Evaluates f, L, g (and derivatives up to `order`) at (t, x, u, p).
+  // `weights` is used only for kSecond. Thread-safe: no state is modified.
+  virtual void evaluate(double t, const Eigen::Ref<const Eigen::VectorXd>& x,
+                        const Eigen::Ref<const Eigen::VectorXd>& u,
+                        const Eigen::Ref<const Eigen::VectorXd>& p, DerivativeOrder order,
+                        PhaseVariables vars, const PhaseWeights* weights,
+                        PhaseEvaluation* out) const = 0;
+  // The user's closed-form control hook; false when the phase has none.
+  virtual bool control_guess(double t, const Eigen::VectorXd& x, const Eigen::VectorXd& lambda,
+                             const Eigen::VectorXd& p, Eigen::VectorXd& u) const = 0;
+};
+
+namespace internal {
+
+template <class P, class = void>
+struct HasRunningCost : std::false_type {};
+template <class P>
+struct HasRunningCost<P, std::void_t<decltype(std::declval<const P&>().running_cost(
+                             std::declval<const double&>(), std::declval<const Vec<double>&>(),
+                             std::declval<const Vec<double>&>(),
+                             std::declval<const Vec<double>&>()))>> : std::true_type {};
+
+template <class P, class = void>
+struct HasPathConstraints : std::false_type {};
+template <class P>
+struct HasPathConstraints<P, std::void_t<decltype(std::declval<const P&>().num_path_constraints())>>
+    : std::true_type {};
+
+template <class P, class = void>
+struct HasControlGuess : std::false_type {};
+template <class P>
+struct HasControlGuess<P, std::void_t<decltype(std::declval<const P&>().control_guess(
+                              0.0, std::declval<const Eigen::VectorXd&>(),
+                              std::declval<const Eigen::VectorXd&>(),
+                              std::declval<const Eigen::VectorXd&>(),
+                              std::declval<Eigen::VectorXd&>()))>> : std::true_type {};
+
+// Seeds scalar `s` of type Ad1/Ad2 as variable `index` of `count` with
+// value `v` (index < 0: a constant).
+void seed(Ad1& s, double v, int index, int count);
+void seed(Ad2& s, double v, int index, int count);
+// Reads value / gradient / Hessian of a result (sizes may be zero for
+// results the user built from constants only).
+double ad_value(const Ad1& s);
+double ad_value(const Ad2& s);
+void ad_gradient(const Ad1& s, int count, double* row);
+void ad_gradient(const Ad2& s, int count, double* row);
+void ad_hessian(const Ad2& s, int count, Eigen::MatrixXd& h);
+bool all_finite(const PhaseEvaluation& e);
+
+}  // namespace internal
+
+template <class UserPhase>
+class PhaseAdapter final : public PhaseModel {
+ public:
+  explicit PhaseAdapter(UserPhase phase) : phase_(std::move(phase)) {}
+
+  int num_states() const override { return phase_.num_states(); }
+  int num_controls() const override { return phase_.num_controls(); }
+  int num_path_constraints() const override {
+    if constexpr (internal::HasPathConstraints<UserPhase>::value) {
+      return phase_.num_path_constraints();
+    } else {
+      return 0;
+    }
+  }
+  bool has_running_cost() const override { return internal::HasRunningCost<UserPhase>::value; }
+
+  bool control_guess(double t, const Eigen::VectorXd& x, const Eigen::VectorXd& lambda,
+                     const Eigen::VectorXd& p, Eigen::VectorXd& u) const override {
+    if constexpr (internal::HasControlGuess<UserPhase>::value) {
+      return phase_.control_guess(t, x, lambda, p, u);
+    } else {
+      (void)t, (void)x, (void)lambda, (void)p, (void)u;
+      return false;
+    }
+  }
+
+  void evaluate(double t, const Eigen::Ref<const Eigen::VectorXd>& x,
+                const Eigen::Ref<const Eigen::VectorXd>& u,
+                const Eigen::Ref<const Eigen::VectorXd>& p, DerivativeOrder order,
+                PhaseVariables vars, const PhaseWeights* weights,
+                PhaseEvaluation* out) const override {
+    switch (order) {
+      case DerivativeOrder::kValue: evaluate_values(t, x, u, p, out); break;
+      case DerivativeOrder::kFirst: evaluate_ad<Ad1>(t, x, u, p, vars, nullptr, out); break;
+      case DerivativeOrder::kSecond: evaluate_ad<Ad2>(t, x, u, p, vars, weights, out); break;
+    }
+    out->finite = internal::all_finite(*out);
+  }
+
+  const UserPhase& user_phase() const { return phase_; }
+
+ private:
+  template <class T>
+  void call(const T& t, const Vec<T>& x, const Vec<T>& u, const Vec<T>& p, Vec<T>& f, T& L,
+            Vec<T>& g) const {
+    f.resize(num_states());
+    phase_.dynamics(t, x, u, p, f);
+    if constexpr (internal::HasRunningCost<UserPhase>::value) {
+      L = phase_.running_cost(t, x, u, p);
+    } else {
+      L = T(0.0);
+    }
+    g.resize(num_path_constraints());
+    if constexpr (internal::HasPathConstraints<UserPhase>::value) {
+      if (g.size() > 0) phase_.path_constraints(t, x, u, p, g);
+    }
+  }
+
+  void evaluate_values(double t, const Eigen::Ref<const Eigen::VectorXd>& x,
+                       const Eigen::Ref<const Eigen::VectorXd>& u,
+                       const Eigen::Ref<const Eigen::VectorXd>& p, PhaseEvaluation* out) const {
+    Vec<double> xv = x, uv = u, pv = p, f, g;
+    double L = 0.0;
+    call(t, xv, uv, pv, f, L, g);
+    out->f = f;
+    out->L = L;
+    out->g = g;
+  }
+
+  template <class S>
+  void evaluate_ad(double t, const Eigen::Ref<const Eigen::VectorXd>& x,
+                   const Eigen::Ref<const Eigen::VectorXd>& u,
+                   const Eigen::Ref<const Eigen::VectorXd>& p, PhaseVariables vars,
+                   const PhaseWeights* weights, PhaseEvaluation* out) const {
+    const int n = num_states(), m = num_controls(), np = static_cast<int>(p.size());
+    const bool all = vars == PhaseVariables::kAll;
+    const int nv = num_variables(vars, np);
+    Vec<S> xs(n), us(m), ps(np), f, g;
+    S ts, L;
+    int k = 0;
+    for (int i = 0; i < n; ++i) internal::seed(xs(i), x(i), all ? k++ : -1, nv);
+    for (int i = 0; i < m; ++i) internal::seed(us(i), u(i), k++, nv);
+    internal::seed(ts, t, all ? k++ : -1, nv);
+    for (int i = 0; i < np; ++i) internal::seed(ps(i), p(i), all ? k++ : -1, nv);
+    call(ts, xs, us, ps, f, L, g);
+
+    const int ng = static_cast<int>(g.size());
+    out->f.resize(n);
+    out->df.resize(n, nv);
+    out->dL.resize(nv);
+    out->g.resize(ng);
+    out->dg.resize(ng, nv);
+    Eigen::Matrix<double, 1, Eigen::Dynamic> row(nv);
+    for (int i = 0; i < n; ++i) {
+      out->f(i) = internal::ad_value(f(i));
+      internal::ad_gradient(f(i), nv, row.data());
+      out->df.row(i) = row;
+    }
+    out->L = internal::ad_value(L);
+    internal::ad_gradient(L, nv, out->dL.data());
+    for (int i = 0; i < ng; ++i) {
+      out->g(i) = internal::ad_value(g(i));
+      internal::ad_gradient(g(i), nv, row.data());
+      out->dg.row(i) = row;
+    }
+    if constexpr (std::is_same_v<S, Ad2>) {
+      // Hessian of the weighted sum S = w_L L + w_fᵀ f + w_gᵀ g, formed in
+      // Ad2 arithmetic so that only one Hessian is extracted.
+      S sum;
+      internal::seed(sum, 0.0, -1, nv);
+      if (weights) {
+        if (weights->running_cost != 0.0) sum += weights->running_cost * L;
+        for (int i = 0; i < weights->dynamics.size(); ++i)
+          if (weights->dynamics(i) != 0.0) sum += weights->dynamics(i) * f(i);
+        for (int i = 0; i < weights->path_constraints.size(); ++i)
+          if (weights->path_constraints(i) != 0.0) sum += weights->path_constraints(i) * g(i);
+      }
+      internal::ad_hessian(sum, nv, out->hessian);
+    }
+  }
+
+  UserPhase phase_;
+};
+
+// Wraps a user phase statement (see the top of this file).
+template <class UserPhase>
+std::shared_ptr<const PhaseModel> make_phase(UserPhase phase) {
+  return std::make_shared<PhaseAdapter<UserPhase>>(std::move(phase));
+}
+
+}  // namespace libopt

@@ -1,0 +1,80 @@
+// Seeding and read-out of the AD scalar types used by PhaseAdapter and
+// EventAdapter. Results built only from constants carry derivative vectors
+// of size zero; they read as zero derivatives.
+#include <cmath>
+
+#include "libopt/event.h"
+#include "libopt/phase.h"
+
+namespace libopt::internal {
+namespace {
+
+template <class A1>
+void seed_first(A1& s, double v, int index, int count) {
+  s.value() = v;
+  s.derivatives().setZero(count);
+  if (index >= 0) s.derivatives()(index) = 1.0;
+}
+
+template <class A2, class A1>
+void seed_second(A2& s, double v, int index, int count) {
+  seed_first(s.value(), v, index, count);
+  s.derivatives().resize(count);
+  for (int j = 0; j < count; ++j) {
+    seed_first(s.derivatives()(j), (j == index) ? 1.0 : 0.0, -1, count);
+  }
+}
+
+template <class A1>
+void gradient_first(const A1& s, int count, double* row) {
+  const auto& d = s.derivatives();
+  for (int j = 0; j < count; ++j) row[j] = (j < d.size()) ? d(j) : 0.0;
+}
+
+template <class A2>
+void hessian_second(const A2& s, int count, Eigen::MatrixXd& h) {
+  h.setZero(count, count);
+  const auto& d = s.derivatives();
+  for (int i = 0; i < count && i < d.size(); ++i) {
+    const auto& di = d(i).derivatives();
+    for (int j = 0; j < count && j < di.size(); ++j) h(i, j) = di(j);
+  }
+}
+
+template <class M>
+bool finite(const M& m) {
+  return m.size() == 0 || m.allFinite();
+}
+
+}  // namespace
+
+void seed(Ad1& s, double v, int index, int count) { seed_first(s, v, index, count); }
+void seed(Ad2& s, double v, int index, int count) { seed_second<Ad2, Ad1>(s, v, index, count); }
+void seed(AdDyn1& s, double v, int index, int count) { seed_first(s, v, index, count); }
+void seed(AdDyn2& s, double v, int index, int count) {
+  seed_second<AdDyn2, AdDyn1>(s, v, index, count);
+}
+double ad_value(const Ad1& s) { return s.value(); }
+double ad_value(const Ad2& s) { return s.value().value(); }
+double ad_value(const AdDyn1& s) { return s.value(); }
+double ad_value(const AdDyn2& s) { return s.value().value(); }
+void ad_gradient(const Ad1& s, int count, double* row) { gradient_first(s, count, row); }
+void ad_gradient(const Ad2& s, int count, double* row) { gradient_first(s.value(), count, row); }
+void ad_gradient(const AdDyn1& s, int count, double* row) { gradient_first(s, count, row); }
+void ad_gradient(const AdDyn2& s, int count, double* row) {
+  gradient_first(s.value(), count, row);
+}
+void ad_hessian(const Ad2& s, int count, Eigen::MatrixXd& h) { hessian_second(s, count, h); }
+void ad_hessian(const AdDyn2& s, int count, Eigen::MatrixXd& h) { hessian_second(s, count, h); }
+
+bool all_finite(const PhaseEvaluation& e) {
+  return finite(e.f) && finite(e.df) && std::isfinite(e.L) && finite(e.dL) && finite(e.g) &&
+         finite(e.dg) && finite(e.hessian);
+}
+
+bool all_finite(const EventEvaluation& e) {
+  return finite(e.psi) && finite(e.dpsi) && std::isfinite(e.phi) && finite(e.dphi) &&
+         finite(e.hessian);
+}
+
+}  // namespace libopt::internal

@@ -1,0 +1,126 @@
+#include "libopt/ocp.h"
+
+#include <cmath>
+#include <sstream>
+#include <stdexcept>
+
+namespace libopt {
+
+int OcpProblem::add_phase(std::shared_ptr<const PhaseModel> model, PhaseOptions options) {
+  if (!model) throw std::invalid_argument("OcpProblem::add_phase: null phase model");
+  phases_.push_back({std::move(model), std::move(options)});
+  events_.resize(phases_.size() + 1);
+  return num_phases() - 1;
+}
+
+void OcpProblem::set_event(int index, std::shared_ptr<const EventModel> model, EventTime time,
+                           EventOptions options) {
+  if (index < 0 || index >= num_events()) {
+    throw std::invalid_argument("OcpProblem::set_event: event index " + std::to_string(index) +
+                                " outside 0.." + std::to_string(num_events() - 1) +
+                                " (add the phases first)");
+  }
+  if (!model) throw std::invalid_argument("OcpProblem::set_event: null event model");
+  events_[index] = {std::move(model), time, std::move(options)};
+}
+
+Eigen::VectorXd OcpProblem::state_scale(int k) const {
+  const auto& s = phases_[k].options.state_scale;
+  return s.size() ? s : Eigen::VectorXd::Ones(num_states(k));
+}
+
+Eigen::VectorXd OcpProblem::constraint_scale(int e) const {
+  const auto& s = events_[e].options.constraint_scale;
+  return s.size() ? s : Eigen::VectorXd::Ones(events_[e].model->num_constraints());
+}
+
+std::string OcpProblem::state_name(int k, int i) const {
+  const auto& names = phases_[k].options.state_names;
+  return i < static_cast<int>(names.size()) ? names[i] : "x" + std::to_string(i);
+}
+
+std::string OcpProblem::control_name(int k, int i) const {
+  const auto& names = phases_[k].options.control_names;
+  return i < static_cast<int>(names.size()) ? names[i] : "u" + std::to_string(i);
+}
+
+std::string OcpProblem::event_name(int e) const {
+  const auto& name = events_[e].options.name;
+  if (!name.empty()) return name;
+  if (e == 0) return "start";
+  if (e == num_phases()) return "end";
+  return "interface " + std::to_string(e);
+}
+
+namespace {
+
+bool positive_finite(const Eigen::VectorXd& v) {
+  for (int i = 0; i < v.size(); ++i)
+    if (!(std::isfinite(v(i)) && v(i) > 0)) return false;
+  return true;
+}
+
+}  // namespace
+
+std::string OcpProblem::validate() const {
+  std::ostringstream why;
+  if (phases_.empty()) return "the problem has no phase";
+  if (!(std::isfinite(time_scale_) && time_scale_ > 0)) return "time scale must be positive";
+  if (!(std::isfinite(cost_scale_) && cost_scale_ > 0)) return "cost scale must be positive";
+  if (!parameters_.allFinite()) return "static parameters contain NaN or Inf";
+  for (int k = 0; k < num_phases(); ++k) {
+    const auto& m = *phases_[k].model;
+    const auto& o = phases_[k].options;
+    const std::string where = "phase " + std::to_string(k) + (o.name.empty() ? "" : " (" + o.name + ")");
+    const int n = m.num_states(), nu = m.num_controls();
+    if (n <= 0) return where + ": needs at least one state";
+    if (nu < 0 || m.num_path_constraints() < 0) return where + ": negative dimension";
+    if (n > kMaxPhaseVariables || nu > kMaxPhaseVariables ||
+        m.num_path_constraints() > kMaxPhaseVariables) {
+      return where + ": more than " + std::to_string(kMaxPhaseVariables) +
+             " states, controls or path constraints";
+    }
+    if (m.num_variables(PhaseVariables::kAll, static_cast<int>(parameters_.size())) >
+        kMaxPhaseVariables) {
+      why << where << ": states + controls + 1 + parameters = "
+          << m.num_variables(PhaseVariables::kAll, static_cast<int>(parameters_.size()))
+          << " exceeds the AD limit " << kMaxPhaseVariables;
+      return why.str();
+    }
+    if (o.state_scale.size() && (o.state_scale.size() != n || !positive_finite(o.state_scale)))
+      return where + ": state_scale must have " + std::to_string(n) + " positive entries";
+    auto check_bounds = [&](const Eigen::VectorXd& lo, const Eigen::VectorXd& hi, int size,
+                            const char* what) -> std::string {
+      if (lo.size() && lo.size() != size) return where + ": " + what + " lower bound has wrong size";
+      if (hi.size() && hi.size() != size) return where + ": " + what + " upper bound has wrong size";
+      for (int i = 0; i < size && lo.size() && hi.size(); ++i) {
+        if (std::isnan(lo(i)) || std::isnan(hi(i)) || lo(i) > hi(i))
+          return where + ": " + what + " bounds of component " + std::to_string(i) +
+                 " are NaN or not ordered";
+      }
+      return "";
+    };
+    std::string b = check_bounds(o.control_lower, o.control_upper, nu, "control");
+    if (!b.empty()) return b;
+    b = check_bounds(o.state_lower, o.state_upper, n, "state");
+    if (!b.empty()) return b;
+    if (!o.angle_controls.empty() && static_cast<int>(o.angle_controls.size()) != nu)
+      return where + ": angle_controls must have one flag per control";
+  }
+  for (int e = 0; e < num_events(); ++e) {
+    const auto& ev = events_[e];
+    const std::string where = "event " + std::to_string(e) + " (" + event_name(e) + ")";
+    if (!ev.model) return where + ": not set (call set_event)";
+    if (!std::isfinite(ev.time.value)) return where + ": time is not finite";
+    if (ev.time.free && ev.time.lower > ev.time.upper) return where + ": time bounds not ordered";
+    if (ev.options.constraint_scale.size() &&
+        (ev.options.constraint_scale.size() != ev.model->num_constraints() ||
+         !positive_finite(ev.options.constraint_scale)))
+      return where + ": constraint_scale must have one positive entry per constraint";
+    if (e > 0 && ev.time.value < events_[e - 1].time.value)
+      return where + ": time (or its guess) precedes the previous event's";
+  }
+  return "";
+}
+
+}  // namespace libopt

@@ -1,0 +1,53 @@
+#pragma once
+// Collocation back-end for the MPBVP (libopt/mpbvp.h): the three-stage
+// Lobatto IIIA formula (Hermite–Simpson, fourth order, a C¹ cubic
+// interpolant per interval) as in MATLAB's bvp4c (Shampine, Kierzenka,
+// Reichelt), with
+//  - residual control: the interpolant's defect S' − F(τ, S) relative to
+//    1 + |F|, measured at the interior Lobatto points of every interval;
+//  - mesh refinement where that residual exceeds the tolerance;
+//  - damped Newton on the sparse system, factorised by UMFPACK or KLU.
+
+#include <string>
+
+#include "libopt/logging.h"
+#include "libopt/mpbvp.h"
+#include "libopt/solvers/newton.h"
+#include "libopt/status.h"
+
+namespace libopt {
+
+struct CollocationOptions {
+  double residual_tolerance = 1e-7;  // max relative defect of the interpolant
+  int max_mesh_points = 20000;       // all phases together
+  int max_refinements = 25;
+  NewtonOptions newton;              // per mesh
+  // Checks the options; on failure returns false and says why.
+  bool validate(std::string* why) const;
+};
+
+struct CollocationSummary {
+  Status status = Status::kSolverFailure;
+  std::string message;
+  int newton_iterations = 0;        // over all meshes
+  int refinements = 0;
+  int mesh_points = 0;              // final, all phases
+  int rhs_evaluations = 0;
+  int jacobian_evaluations = 0;
+  double max_residual = 0.0;        // final relative defect
+  double boundary_residual = 0.0;   // max |g| at the solution
+  double wall_time_s = 0.0;
+  std::string brief_report() const;
+  std::string full_report() const;
+};
+
+struct CollocationResult {
+  MpbvpSolution solution;
+  CollocationSummary summary;
+};
+
+// Solves `problem` from `guess` (any mesh; it becomes the initial mesh).
+CollocationResult solve_collocation(const Mpbvp& problem, const MpbvpSolution& guess,
+                                    const CollocationOptions& options = {});
+
+}  // namespace libopt

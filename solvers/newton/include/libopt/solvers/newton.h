@@ -1,0 +1,57 @@
+#pragma once
+// Damped Newton method for F(z) = 0 with a sparse Jacobian (Deuflhard's
+// natural-monotonicity damping: a step is accepted when the simplified
+// correction J⁻¹F(z + λΔ) is smaller than the Newton correction Δ, which
+// is invariant under scaling of the equations).
+
+#include <functional>
+#include <string>
+
+#include <Eigen/Core>
+#include <Eigen/SparseCore>
+
+#include "libopt/logging.h"
+#include "libopt/solvers/sparse_lu.h"
+#include "libopt/status.h"
+
+namespace libopt {
+
+class NewtonSystem {
+ public:
+  virtual ~NewtonSystem() = default;
+  virtual int size() const = 0;
+  // F(z); false with a message when it cannot be evaluated.
+  virtual bool residual(const Eigen::VectorXd& z, Eigen::VectorXd& F, std::string* error) = 0;
+  // F(z) and its Jacobian (same sparsity pattern at every call is best).
+  virtual bool jacobian(const Eigen::VectorXd& z, Eigen::VectorXd& F,
+                        Eigen::SparseMatrix<double>& J, std::string* error) = 0;
+  // Names for diagnostics.
+  virtual std::string equation_name(int i) const { return "F[" + std::to_string(i) + "]"; }
+  virtual std::string unknown_name(int i) const { return "z[" + std::to_string(i) + "]"; }
+};
+
+struct NewtonOptions {
+  int max_iterations = 60;
+  // Converged when the full-step Newton correction satisfies
+  // max_i |Δ_i| / (1 + |z_i|) <= tolerance.
+  double tolerance = 1e-10;
+  double min_damping = 1e-8;
+  SparseLuBackend linear_solver = SparseLuBackend::kUmfpack;
+  LogCallback log;
+};
+
+struct NewtonSummary {
+  Status status = Status::kSolverFailure;
+  std::string message;
+  int iterations = 0;
+  int residual_evaluations = 0;
+  int jacobian_evaluations = 0;
+  double residual_norm = 0.0;    // max |F| at the end
+  double correction_norm = 0.0;  // last scaled Newton correction
+  int worst_equation = -1;       // index of max |F|
+};
+
+// Solves F(z) = 0 starting from z (overwritten by the last iterate).
+NewtonSummary solve_newton(NewtonSystem& system, Eigen::VectorXd& z, const NewtonOptions& options);
+
+}  // namespace libopt

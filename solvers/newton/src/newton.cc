@@ -1,0 +1,127 @@
+#include "libopt/solvers/newton.h"
+
+#include <cmath>
+#include <cstdio>
+#include <vector>
+
+namespace libopt {
+namespace {
+
+double scaled_norm(const Eigen::VectorXd& d, const Eigen::VectorXd& z) {
+  return (d.array().abs() / (1.0 + z.array().abs())).maxCoeff();
+}
+
+std::string format(const char* fmt, double a, double b, double c) {
+  char buffer[160];
+  std::snprintf(buffer, sizeof buffer, fmt, a, b, c);
+  return buffer;
+}
+
+}  // namespace
+
+NewtonSummary solve_newton(NewtonSystem& system, Eigen::VectorXd& z, const NewtonOptions& options) {
+  NewtonSummary s;
+  const int n = system.size();
+  if (z.size() != n) {
+    s.status = Status::kInvalidInput;
+    s.message = "start vector has " + std::to_string(z.size()) + " entries for " +
+                std::to_string(n) + " unknowns";
+    return s;
+  }
+  if (!z.allFinite()) {
+    s.status = Status::kNanDetected;
+    s.message = "start vector contains NaN or Inf";
+    return s;
+  }
+  SparseLu lu(options.linear_solver);
+  Eigen::VectorXd F, F_trial;
+  Eigen::SparseMatrix<double> J;
+  std::string error;
+  std::vector<int> pattern_outer, pattern_inner;
+  double damping = 1.0;
+  for (int it = 0; it < options.max_iterations; ++it) {
+    s.iterations = it + 1;
+    ++s.jacobian_evaluations;
+    if (!system.jacobian(z, F, J, &error)) {
+      s.status = Status::kNanDetected;
+      s.message = "iteration " + std::to_string(it) + ": " + error;
+      return s;
+    }
+    Eigen::Index worst;
+    s.residual_norm = F.cwiseAbs().maxCoeff(&worst);
+    s.worst_equation = static_cast<int>(worst);
+    if (!F.allFinite()) {
+      s.status = Status::kNanDetected;
+      s.message = "residual is NaN/Inf in " + system.equation_name(s.worst_equation);
+      return s;
+    }
+    J.makeCompressed();
+    // Symbolic analysis only when the sparsity pattern changed.
+    const std::vector<int> outer(J.outerIndexPtr(), J.outerIndexPtr() + J.outerSize() + 1);
+    const std::vector<int> inner(J.innerIndexPtr(), J.innerIndexPtr() + J.nonZeros());
+    if (outer != pattern_outer || inner != pattern_inner) {
+      lu.analyze(J);
+      pattern_outer = outer;
+      pattern_inner = inner;
+    }
+    if (!lu.factorize(J)) {
+      s.status = Status::kSingularJacobian;
+      s.message = "Jacobian " + lu.message() + " at iteration " + std::to_string(it) +
+                  " (largest residual in " + system.equation_name(s.worst_equation) + ")";
+      return s;
+    }
+    const Eigen::VectorXd dz = lu.solve(-F);
+    if (!dz.allFinite()) {
+      s.status = Status::kSingularJacobian;
+      s.message = "Newton correction is NaN/Inf at iteration " + std::to_string(it);
+      return s;
+    }
+    const double norm_dz = scaled_norm(dz, z);
+    s.correction_norm = norm_dz;
+    log_if(options.log, LogLevel::kDebug,
+           format("newton %3.0f  |F| %.3e  |dz| %.3e", it, s.residual_norm, norm_dz));
+    if (norm_dz <= options.tolerance) {
+      z += dz;
+      // Report the residual at the accepted point.
+      ++s.residual_evaluations;
+      if (system.residual(z, F, &error) && F.allFinite()) {
+        s.residual_norm = F.cwiseAbs().maxCoeff(&worst);
+        s.worst_equation = static_cast<int>(worst);
+      }
+      s.status = Status::kConverged;
+      s.message = "converged";
+      return s;
+    }
+    // Damping: predicted from the last step, grown towards 1.
+    damping = std::min(1.0, 2.0 * damping);
+    bool accepted = false;
+    while (damping >= options.min_damping) {
+      const Eigen::VectorXd z_trial = z + damping * dz;
+      ++s.residual_evaluations;
+      if (system.residual(z_trial, F_trial, &error) && F_trial.allFinite()) {
+        const Eigen::VectorXd simplified = lu.solve(-F_trial);
+        const double norm_bar = scaled_norm(simplified, z);
+        if (norm_bar <= (1.0 - damping / 4.0) * norm_dz || norm_bar <= options.tolerance) {
+          z = z_trial;
+          accepted = true;
+          break;
+        }
+      }
+      damping *= 0.5;
+    }
+    if (!accepted) {
+      s.status = Status::kLineSearchFailure;
+      s.message = "no damped Newton step reduces the correction (damping below " +
+                  format("%.1e", options.min_damping, 0, 0) + ") at iteration " +
+                  std::to_string(it) + "; largest residual in " +
+                  system.equation_name(s.worst_equation) + ": the guess is too far";
+      return s;
+    }
+  }
+  s.status = Status::kMaxIterations;
+  s.message = "no convergence in " + std::to_string(options.max_iterations) +
+              " Newton iterations (last correction " + format("%.3e", s.correction_norm, 0, 0) + ")";
+  return s;
+}
+
+}  // namespace libopt

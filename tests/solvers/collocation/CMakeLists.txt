@@ -1,0 +1,3 @@
+file(GLOB COLLOCATION_TESTS CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/*_test.cc")
+libopt_add_test(collocation_tests SOURCES ${COLLOCATION_TESTS}
+  LIBS libopt::collocation libopt::orbit_raising)
