@@ -1,0 +1,94 @@
+#pragma once
+// Smooth constrained parameter optimisation through NLopt:
+//     minimise f(x)  subject to  c_i(x) = 0,  d_j(x) ≤ 0,  lower ≤ x ≤ upper,
+// with exact gradients supplied by the caller. Generic: it knows nothing of
+// the problem behind the functions. NLopt's headers stay out of this API.
+//
+// Every call builds its own NLopt object, so concurrent calls are safe as
+// long as the user's functions are. Nothing is printed; pass a LogCallback.
+// An exception thrown by a user function stops the run and is rethrown.
+
+#include <functional>
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "libopt/logging.h"
+#include "libopt/status.h"
+
+namespace libopt {
+
+// A smooth function of x; fills *gradient (resized by the caller to x.size())
+// when gradient is not null.
+using SmoothFunction = std::function<double(const Eigen::VectorXd& x, Eigen::VectorXd* gradient)>;
+
+struct NloptConstraint {
+  std::string name;          // used in reports ("delta_v", ...)
+  SmoothFunction function;
+  double tolerance = 1e-12;  // NLopt's constraint tolerance for this function
+};
+
+struct NloptProblem {
+  SmoothFunction objective;
+  std::vector<NloptConstraint> equalities;    // c(x) = 0
+  std::vector<NloptConstraint> inequalities;  // d(x) ≤ 0
+  Eigen::VectorXd lower;                      // empty: no lower bounds
+  Eigen::VectorXd upper;                      // empty: no upper bounds
+};
+
+enum class NloptAlgorithm {
+  kSlsqp,                // NLOPT_LD_SLSQP: sequential quadratic programming (Kraft)
+  kAugLagLbfgs,          // NLOPT_AUGLAG around NLOPT_LD_LBFGS (equality-capable)
+  kMma,                  // NLOPT_LD_MMA: inequality constraints only
+};
+std::string to_string(NloptAlgorithm algorithm);  // "slsqp", "auglag_lbfgs", "mma"
+// Parses a name of to_string(); false if unknown.
+bool parse_nlopt_algorithm(const std::string& name, NloptAlgorithm* algorithm);
+
+struct NloptOptions {
+  NloptAlgorithm algorithm = NloptAlgorithm::kSlsqp;
+  double ftol_rel = 1e-15;       // stop when |Δf| ≤ ftol_rel·|f|
+  double ftol_abs = 0;           // 0: not used
+  double xtol_rel = 1e-13;       // stop when |Δx_i| ≤ xtol_rel·|x_i|
+  double xtol_abs = 0;           // 0: not used
+  int max_evaluations = 2000;    // objective evaluations
+  double max_time_s = 0;         // 0: no limit
+  // Largest constraint violation (bounds included) accepted as converged.
+  double feasibility_tolerance = 1e-10;
+  LogCallback log;               // one kDebug line per objective evaluation
+
+  // True if every option is in range; otherwise fills `why` (if given).
+  bool IsValid(std::string* why = nullptr) const;
+};
+
+struct NloptSummary {
+  // kConverged: NLopt met a tolerance at a feasible point. kInfeasible: it
+  // stopped at a point violating a constraint. kMaxIterations: evaluation or
+  // time limit. kNanDetected: a function returned NaN/Inf. kInvalidInput:
+  // bad options or problem. kSolverFailure: NLopt failed or was
+  // roundoff-limited.
+  Status status = Status::kSolverFailure;
+  std::string message;
+  std::string algorithm;          // to_string(NloptAlgorithm)
+  std::string nlopt_result;       // NLopt's own result name ("FTOL_REACHED", ...)
+  int evaluations = 0;            // objective evaluations
+  double objective = 0;           // f at the returned x
+  double max_constraint_violation = 0;
+  std::string worst_constraint;   // name of the most violated constraint or bound
+  double solve_time_s = 0;
+
+  bool usable() const { return status == Status::kConverged; }
+  std::string BriefReport() const;
+  std::string FullReport() const;
+};
+
+struct NloptResult {
+  Eigen::VectorXd x;   // best point found (x0 if the run could not start)
+  NloptSummary summary;
+};
+
+NloptResult nlopt_minimize(const NloptProblem& problem, const Eigen::VectorXd& x0,
+                           const NloptOptions& options = NloptOptions());
+
+}  // namespace libopt
