@@ -19,6 +19,7 @@ option(LIBOPT_BUILD_TESTS "Build the Catch2 test suite" ON)
 option(LIBOPT_BUILD_EXAMPLES "Build the command-line drivers" ON)
 option(LIBOPT_BUILD_BENCHMARKS "Build the benchmark harness" ON)
 option(LIBOPT_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+set(LIBOPT_EXCLUDE_MODULES "" CACHE STRING "Developer option: module folders to leave out of the build (e.g. \"vls;direct\")")
 
 include(LiboptCompilerFlags)
 include(GNUInstallDirs)

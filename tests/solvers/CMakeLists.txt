@@ -1,5 +1,5 @@
 foreach(module riccati simulation nlopt newton collocation shooting continuation direct)
-  if(EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/${module}/CMakeLists.txt")
+  if(EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/${module}/CMakeLists.txt" AND NOT module IN_LIST LIBOPT_EXCLUDE_MODULES)
     add_subdirectory(${module})
   endif()
 endforeach()
