@@ -1,0 +1,51 @@
+// stage_mass: mission trade-off derivatives (Table 1, Tewari 8.4) and optimal
+// staging (Tewari 8.5, 8.6) by three cross-checked methods. With no
+// arguments it runs the lecture's cases; see settings.h for the config file.
+#include <chrono>
+
+#include "driver/cli.h"
+#include "settings.h"
+#include "summary.h"
+
+int main(int argc, char** argv) {
+  CLI::App app("Stage-mass optimisation: trade-off derivatives and optimal staging", "stage_mass");
+  driver::CommonOptions common;
+  driver::add_common_options(app, common);
+  return driver::run_driver(app, argc, argv, [&]() {
+    driver::Config config = driver::load_config(common);
+    const stage_mass_driver::Settings settings = stage_mass_driver::read_settings(config);
+
+    const auto start = std::chrono::steady_clock::now();
+    stage_mass_driver::RunResults results;
+    results.tradeoff = stage_mass_driver::run_tradeoff(settings.tradeoff);
+    for (const auto& design : settings.designs) {
+      results.designs.push_back(stage_mass_driver::run_design(design, settings.options));
+    }
+    results.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+
+    for (const std::string& line : stage_mass_driver::report_lines(results)) driver::say(common, line);
+    driver::OutputFiles files(common.output);
+    nlohmann::json summary = stage_mass_driver::summary_json(results);
+    const auto figures = stage_mass_driver::add_sweep_tables(results, files);
+    if (common.no_plots) {
+      summary["plots"] = "disabled (--no-plots)";
+    } else {
+      summary["plots"] = "see lambda_T_sweep.png";
+    }
+    files.add_json("summary.json", summary);
+    files.commit();
+    if (!common.no_plots && !figures.empty()) {
+      // Best effort after the results are safe on disk; the summary says why if not drawn.
+      const std::string why = driver::render_plots(common.output, figures);
+      if (!why.empty()) {
+        summary["plots"] = "not drawn: " + why;
+        driver::OutputFiles again(common.output);
+        again.add_json("summary.json", summary);
+        again.commit();
+        driver::say(common, "plots not drawn: " + why);
+      }
+    }
+    driver::say(common, "results in " + common.output + "/summary.json");
+    return stage_mass_driver::exit_code(results);
+  });
+}
