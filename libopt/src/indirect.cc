@@ -8,8 +8,9 @@
 
 namespace libopt {
 
-IndirectMpbvp::IndirectMpbvp(const OcpProblem& problem, IndirectOptions options)
-    : problem_(problem), options_(options) {
+IndirectMpbvp::IndirectMpbvp(OcpProblem statement, IndirectOptions options)
+    : problem_(std::move(statement)), options_(options) {
+  const OcpProblem& problem = problem_;
   const std::string why = problem.validate();
   if (!why.empty()) throw std::invalid_argument("invalid problem: " + why);
   for (int k = 0; k < problem.num_phases(); ++k) phases_.emplace_back(problem, k);

@@ -9,6 +9,7 @@ std::string to_string(Status status) {
     case Status::kSingularJacobian: return "singular_jacobian";
     case Status::kMeshLimit: return "mesh_limit";
     case Status::kNanDetected: return "nan_detected";
+    case Status::kEvaluationFailure: return "evaluation_failure";
     case Status::kIntegratorFailure: return "integrator_failure";
     case Status::kSegmentBlowUp: return "segment_blow_up";
     case Status::kStepUnderflow: return "step_underflow";

@@ -84,8 +84,9 @@ struct PhaseGuess {
 class IndirectMpbvp final : public Mpbvp {
  public:
   // Validates `problem` (throws std::invalid_argument with its message when
-  // invalid) and generates the MPBVP. The problem must outlive this object.
-  IndirectMpbvp(const OcpProblem& problem, IndirectOptions options = {});
+  // invalid) and generates the MPBVP. Keeps its own copy of the statement
+  // (cheap: the phase and event models are shared and immutable).
+  explicit IndirectMpbvp(OcpProblem problem, IndirectOptions options = {});
 
   int num_phases() const override { return problem_.num_phases(); }
   int dimension(int phase) const override { return 2 * problem_.num_states(phase); }
@@ -130,7 +131,7 @@ class IndirectMpbvp final : public Mpbvp {
                       double* H, Eigen::RowVectorXd* dH_dx, Eigen::VectorXd* f, double* dH_dt,
                       std::string* error) const;
 
-  const OcpProblem& problem_;
+  OcpProblem problem_;
   IndirectOptions options_;
   std::vector<ScaledPhase> phases_;
   std::vector<ScaledEvent> events_;

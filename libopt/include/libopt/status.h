@@ -13,6 +13,8 @@ enum class Status {
   kSingularJacobian,    // Newton matrix could not be factorised
   kMeshLimit,           // mesh refinement needed more points than allowed
   kNanDetected,         // a user function returned NaN or Inf
+  kEvaluationFailure,   // a problem function could not be evaluated (e.g. the
+                        // control solve found no minimum of the Hamiltonian)
   kIntegratorFailure,   // the ODE integrator stopped (step too small, ...)
   kSegmentBlowUp,       // a shooting segment diverged
   kStepUnderflow,       // continuation / line search step below its minimum

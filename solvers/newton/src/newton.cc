@@ -43,7 +43,8 @@ NewtonSummary solve_newton(NewtonSystem& system, Eigen::VectorXd& z, const Newto
     s.iterations = it + 1;
     ++s.jacobian_evaluations;
     if (!system.jacobian(z, F, J, &error)) {
-      s.status = Status::kNanDetected;
+      s.status = error.find("NaN") != std::string::npos ? Status::kNanDetected
+                                                         : Status::kEvaluationFailure;
       s.message = "iteration " + std::to_string(it) + ": " + error;
       return s;
     }
