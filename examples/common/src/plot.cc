@@ -14,6 +14,13 @@ std::string plot_script() {
   return LIBOPT_PLOT_SCRIPT;
 }
 
+// Debian's interpreter, where python3-matplotlib is installed, before any
+// other python3 on PATH (e.g. a pyenv one without matplotlib).
+std::string python() {
+  if (const char* env = std::getenv("LIBOPT_PYTHON")) return env;
+  return std::filesystem::exists("/usr/bin/python3") ? "/usr/bin/python3" : "python3";
+}
+
 std::string shell_quote(const std::string& s) {
   std::string out = "'";
   for (char c : s) out += (c == '\'') ? std::string("'\\''") : std::string(1, c);
@@ -49,8 +56,8 @@ std::string render_plots(const std::string& directory, const std::vector<PlotFig
     if (!out) return "cannot write plot spec " + spec_path.string();
     out << spec.dump();
   }
-  const std::string command = "python3 " + shell_quote(script) + " " +
-                              shell_quote(spec_path.string()) + " 2>&1";
+  const std::string command = python() + " " + shell_quote(script) + " " +
+                              shell_quote(spec_path.string()) + " >/dev/null 2>&1";
   const int rc = std::system(command.c_str());
   std::error_code ec;
   fs::remove(spec_path, ec);

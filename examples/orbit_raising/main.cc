@@ -1,0 +1,122 @@
+// orbit_raising: the Bryson & Ho maximum-radius orbit transfer, solved
+// through the public API — state the problem once, generate the indirect
+// MPBVP, solve it with a chosen back-end, report.
+//
+//   orbit_raising [--method collocation] [--config FILE] [--output DIR]
+#include <chrono>
+#include <cmath>
+
+#include "driver/cli.h"
+#include "driver/output.h"
+#include "driver/plot.h"
+#include "libopt/indirect.h"
+#include "libopt/problems/orbit_raising.h"
+#include "libopt/solvers/collocation.h"
+
+using namespace libopt;
+
+namespace {
+
+struct Settings {
+  orbit_raising::Parameters problem;
+  double residual_tolerance = 1e-8;
+  int guess_nodes = 21;
+};
+
+Settings read_settings(driver::Config& config) {
+  Settings s;
+  config.read_positive("problem.mu", s.problem.mu);
+  config.read("problem.thrust", s.problem.thrust, 0.0, 10.0);
+  config.read("problem.mass_flow", s.problem.mass_flow, 0.0, 10.0);
+  config.read_positive("problem.initial_mass", s.problem.initial_mass);
+  config.read_positive("problem.final_time", s.problem.final_time);
+  config.read_positive("problem.initial_radius", s.problem.initial_radius);
+  config.read("solver.residual_tolerance", s.residual_tolerance, 1e-12, 1e-2);
+  config.read("solver.guess_nodes", s.guess_nodes, 3, 10000);
+  config.reject_unknown_keys();
+  orbit_raising::validate(s.problem);
+  return s;
+}
+
+// A guess with no costate information beyond a constant: a linear spiral
+// from the initial circular orbit outwards.
+MpbvpSolution initial_guess(const IndirectMpbvp& bvp, const Settings& s) {
+  PhaseGuess g;
+  const int M = s.guess_nodes;
+  const double r0 = s.problem.initial_radius;
+  g.tau = Eigen::VectorXd::LinSpaced(M, 0.0, 1.0);
+  g.x.resize(4, M);
+  for (int j = 0; j < M; ++j) {
+    const double f = g.tau(j);
+    g.x.col(j) << r0 * (1.0 + 0.5 * f), s.problem.final_time * f * std::sqrt(s.problem.mu / (r0 * r0 * r0)),
+        0.0, std::sqrt(s.problem.mu / r0) * (1.0 - 0.18 * f);
+  }
+  g.lambda = Eigen::Vector4d(-1.0, 0.0, -1.0, -1.0);
+  return bvp.make_guess({g});
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"Bryson & Ho maximum-radius orbit transfer"};
+  driver::CommonOptions common;
+  driver::add_common_options(app, common);
+  std::string method = "collocation";
+  app.add_option("--method", method, "solver back-end")->check(CLI::IsMember({"collocation"}));
+  return driver::run_driver(app, argc, argv, [&]() -> int {
+    driver::Config config = driver::load_config(common);
+    const Settings settings = read_settings(config);
+
+    const auto start = std::chrono::steady_clock::now();
+    IndirectMpbvp bvp(orbit_raising::make_problem(settings.problem));
+    CollocationOptions options;
+    options.residual_tolerance = settings.residual_tolerance;
+    const CollocationResult result = solve_collocation(bvp, initial_guess(bvp, settings), options);
+    const OcpTrajectory trajectory = bvp.trajectory(result.solution);
+    const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+
+    const bool solved = result.summary.status == Status::kConverged && trajectory.ok;
+    const auto& phase = trajectory.phases[0];
+    const double r_final = phase.x(0, phase.x.cols() - 1);
+    driver::say(common, result.summary.brief_report());
+    driver::say(common, "r(t_f) = " + std::to_string(r_final));
+
+    nlohmann::json summary = {
+        {"status", solved ? "converged" : to_string(result.summary.status == Status::kConverged
+                                                         ? Status::kUnverified
+                                                         : result.summary.status)},
+        {"message", trajectory.ok ? result.summary.message : trajectory.error},
+        {"method", method},
+        {"r_final", r_final},
+        {"iterations", result.summary.newton_iterations},
+        {"mesh_points", result.summary.mesh_points},
+        {"boundary_residual_max", result.summary.boundary_residual},
+        {"wall_time_s", wall},
+    };
+    driver::CsvTable csv({"t", "r", "theta", "u", "v", "phi_deg", "lambda_r", "lambda_theta",
+                          "lambda_u", "lambda_v", "H"});
+    double phi = 0.0;  // thrust angle unwrapped along the trajectory
+    for (Eigen::Index j = 0; j < phase.t.size(); ++j) {
+      const double raw = phase.u(0, j);
+      phi = j == 0 ? raw : phi + std::remainder(raw - phi, 2.0 * M_PI);
+      csv.add_row({phase.t(j), phase.x(0, j), phase.x(1, j), phase.x(2, j), phase.x(3, j),
+                   phi * 180.0 / M_PI, phase.lambda(0, j), phase.lambda(1, j),
+                   phase.lambda(2, j), phase.lambda(3, j), phase.H(j)});
+    }
+    driver::OutputFiles files(common.output);
+    files.add_json("summary.json", summary);
+    files.add_csv("trajectory.csv", csv);
+    files.commit();
+    if (!common.no_plots) {
+      const std::string why = driver::render_plots(
+          common.output,
+          {{"trajectory.png", "Bryson & Ho orbit transfer (" + method + ")", 2,
+            {{"trajectory.csv", "t", {"r"}, "radius", "t", "r"},
+             {"trajectory.csv", "t", {"u", "v"}, "velocities", "t", ""},
+             {"trajectory.csv", "t", {"phi_deg"}, "thrust angle", "t", "deg"},
+             {"trajectory.csv", "t", {"lambda_r", "lambda_u", "lambda_v"}, "costates", "t", ""}}}});
+      if (!why.empty()) driver::say(common, "plots: " + why);
+    }
+    return solved ? driver::kExitSolved : driver::kExitFailed;
+  });
+}
