@@ -1,5 +1,5 @@
-# libopt::riccati — continuous-time LQR through SLICOT's Schur-vector CARE
-# solver (SB02MD, Laub's method on the Hamiltonian matrix, as MATLAB's lqr).
+# libopt::riccati — continuous-time LQR through SLICOT's CARE solver SB02OD
+# (ordered generalized Schur form of the extended Hamiltonian pencil).
 # SLICOT ships no header; its Fortran prototype is declared in src/slicot.h.
 libopt_add_module(riccati
   SOURCES

@@ -14,20 +14,23 @@
 namespace libopt {
 namespace {
 
-// What SB02MD's INFO codes mean for a continuous-time problem, in words a
+// What SB02OD's INFO codes mean for a continuous-time problem, in words a
 // user can act on.
-std::string sb02md_failure(int info) {
+std::string sb02od_failure(int info) {
   switch (info) {
-    case 2: return "SB02MD: the Hamiltonian matrix could not be reduced to real Schur form";
-    case 3: return "SB02MD: the real Schur form of the Hamiltonian could not be ordered";
+    case 1: return "SB02OD: the extended Hamiltonian pencil is singular (check R)";
+    case 2: return "SB02OD: the QZ algorithm failed";
+    case 3: return "SB02OD: the generalized eigenvalues could not be reordered";
     case 4:
-      return "SB02MD: the Hamiltonian matrix has fewer than n stable eigenvalues, i.e. "
+      return "SB02OD: after reordering, round-off moved eigenvalues across the imaginary axis";
+    case 5:
+      return "SB02OD: the Hamiltonian pencil has fewer than n stable eigenvalues, i.e. "
              "eigenvalues on the imaginary axis: a mode of A on the imaginary axis is not "
              "seen by Q ((Q, A) not detectable there); add state weight on that mode";
-    case 5:
-      return "SB02MD: the system U11·X = U21 for the solution is singular to working "
-             "precision (no stabilising solution)";
-    default: return "SB02MD: argument " + std::to_string(-info) + " rejected";
+    case 6:
+      return "SB02OD: the system U11·X = U21 for the solution is singular (no stabilising "
+             "solution)";
+    default: return "SB02OD: argument " + std::to_string(-info) + " rejected";
   }
 }
 
@@ -82,36 +85,39 @@ CareResult solve_care(const Eigen::MatrixXd& A, const Eigen::MatrixXd& B,
   }
 
   const int n = static_cast<int>(A.rows());
-  const int n2 = 2 * n;
-  const Eigen::LLT<Eigen::MatrixXd> r_factor(0.5 * (R + R.transpose()));
-  // G = B R⁻¹ Bᵀ, the form SB02MD takes; symmetrised against round-off.
-  Eigen::MatrixXd G = B * r_factor.solve(B.transpose());
-  G = 0.5 * (G + G.transpose()).eval();
-  Eigen::MatrixXd a = A;                               // SB02MD leaves A unchanged for 'C'
-  Eigen::MatrixXd x = 0.5 * (Q + Q.transpose());       // in: Q, out: X
-  std::vector<double> wr(n2), wi(n2), s(n2 * n2), u(n2 * n2);
-  std::vector<int> iwork(n2), bwork(n2);
-  // Workspace query is not offered by SB02MD; 6n is the minimum, more helps DGEES.
-  const int ldwork = std::max(1, 6 * n + n2 * 64);
+  const int m = static_cast<int>(B.cols());
+  const int n2 = 2 * n, n2m = 2 * n + m;
+  const int p = 1;     // only used with factored weights
+  const int ldl = 1;   // L = 0 (no cross term)
+  const double tol = 0;  // SLICOT's default: machine precision
+  Eigen::MatrixXd a = A, b = B;
+  Eigen::MatrixXd q = 0.5 * (Q + Q.transpose());
+  Eigen::MatrixXd r = 0.5 * (R + R.transpose());
+  Eigen::MatrixXd x(n, n);
+  double l = 0;
+  std::vector<double> alfar(n2), alfai(n2), beta(n2), s(n2m * n2m), t(n2m * n2), u(n2 * n2);
+  std::vector<int> iwork(std::max({1, m, n2})), bwork(n2);
+  // SB02OD offers no workspace query; the documented minimum plus room for DGGES.
+  const int ldwork = std::max({7 * (n2 + 1) + 16, 16 * n, n2m, 3 * m}) + 64 * n2m;
   std::vector<double> dwork(ldwork);
   int info = 0;
-  const char* scale = options.scale ? "G" : "N";
-  sb02md_("C", "D", "U", scale, "S", &n, a.data(), &n, G.data(), &n, x.data(), &n,
-          &result.rcond, wr.data(), wi.data(), s.data(), &n2, u.data(), &n2, iwork.data(),
-          dwork.data(), &ldwork, bwork.data(), &info, 1, 1, 1, 1, 1);
+  sb02od_("C", "B", "N", "U", "Z", "S", &n, &m, &p, a.data(), &n, b.data(), &n, q.data(), &n,
+          r.data(), &m, &l, &ldl, &result.rcond, x.data(), &n, alfar.data(), alfai.data(),
+          beta.data(), s.data(), &n2m, t.data(), &n2m, u.data(), &n2, &tol, iwork.data(),
+          dwork.data(), &ldwork, bwork.data(), &info, 1, 1, 1, 1, 1, 1);
   if (info != 0) {
-    result.status = info == 4 ? Status::kInvalidInput : Status::kSolverFailure;
-    result.message = sb02md_failure(info);
+    result.status = info == 5 ? Status::kInvalidInput : Status::kSolverFailure;
+    result.message = sb02od_failure(info);
     return result;
   }
-  // SB02MD fills only the upper triangle meaningfully when UPLO = 'U'; make S whole.
-  result.S = x.triangularView<Eigen::Upper>();
-  result.S.triangularView<Eigen::StrictlyLower>() = result.S.transpose();
+  const Eigen::LLT<Eigen::MatrixXd> r_factor(r);
+  result.S = 0.5 * (x + x.transpose());  // symmetric up to round-off; make it exact
   result.K = r_factor.solve(B.transpose() * result.S);
   result.closed_loop_eigenvalues =
       Eigen::EigenSolver<Eigen::MatrixXd>(A - B * result.K, false).eigenvalues();
 
   result.residual_norm = care_residual(A, B, Q, R, result.S);
+  const Eigen::MatrixXd G = B * r_factor.solve(B.transpose());
   const double scale_norm =
       Q.norm() + 2 * A.norm() * result.S.norm() + result.S.squaredNorm() * G.norm();
   result.relative_residual = scale_norm > 0 ? result.residual_norm / scale_norm : 0;

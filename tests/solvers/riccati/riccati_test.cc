@@ -63,13 +63,15 @@ TEST_CASE("badly scaled MIMO problem has a small Riccati residual") {
   const auto result = libopt::solve_care(A, B, Q, R);
   REQUIRE(result.status == libopt::Status::kConverged);
   INFO("relative residual " << result.relative_residual);
-  CHECK(result.relative_residual < 1e-9);  // measured 4.6e-11 with SB02MD's scaling
+  CHECK(result.relative_residual < 1e-14);
   CHECK(result.residual_norm == Approx(libopt::care_residual(A, B, Q, R, result.S)));
   CHECK((result.S - result.S.transpose()).norm() == 0.0);
   CHECK(Eigen::SelfAdjointEigenSolver<MatrixXd>(result.S).eigenvalues().minCoeff() > 0);
   // The gain reproduces K = R⁻¹BᵀS.
   CHECK((result.K - B.transpose() * result.S).norm() < 1e-12 * result.K.norm());
   CHECK_THAT(result.BriefReport(), StartsWith("CARE converged"));
+  // Forming G = BR⁻¹Bᵀ explicitly (the Schur method on the Hamiltonian
+  // matrix, SLICOT SB02MD) left 4.6e-11 here; the pencil method reaches round-off.
 }
 
 TEST_CASE("wrong dimensions are rejected with a message saying what to change") {
@@ -127,7 +129,7 @@ TEST_CASE("a mode on the imaginary axis that Q does not see is reported") {
                                          MatrixXd::Zero(2, 2), mat({{1}}));
   CHECK(result.status == libopt::Status::kInvalidInput);
   CHECK(result.message ==
-        "SB02MD: the Hamiltonian matrix has fewer than n stable eigenvalues, i.e. eigenvalues "
+        "SB02OD: the Hamiltonian pencil has fewer than n stable eigenvalues, i.e. eigenvalues "
         "on the imaginary axis: a mode of A on the imaginary axis is not seen by Q ((Q, A) not "
         "detectable there); add state weight on that mode");
 }

@@ -3,8 +3,11 @@
 // x' = Ax + Bu. The gain is K = R⁻¹BᵀS, S the stabilising solution of the
 // continuous algebraic Riccati equation (CARE)
 //     AᵀS + SA − SBR⁻¹BᵀS + Q = 0,
-// found by SLICOT's SB02MD (ordered real Schur form of the Hamiltonian
-// matrix, Laub 1979 — the method behind MATLAB's lqr).
+// found by SLICOT's SB02OD: the stable deflating subspace of the extended
+// Hamiltonian pencil, from an ordered generalized Schur (QZ) form (van Dooren
+// 1981; the Schur-vector family of methods behind MATLAB's lqr/care). Working
+// on B and R directly, without forming BR⁻¹Bᵀ, keeps the residual at round-off
+// level even when ‖Q‖ and ‖BR⁻¹Bᵀ‖ differ by twelve orders of magnitude.
 //
 // Misuse (wrong sizes, NaN/Inf, Q or R not symmetric, Q not positive
 // semi-definite, R not positive definite) throws std::invalid_argument with
@@ -32,10 +35,6 @@ struct CareOptions {
   // Largest accepted relative Riccati residual (see CareResult); above it
   // the solution is reported as kUnverified.
   double max_relative_residual = 1e-8;
-  // SLICOT's general scaling of the Hamiltonian (needed when ‖Q‖ and
-  // ‖BR⁻¹Bᵀ‖ differ by many orders, as with forces on a 20 t spacecraft).
-  bool scale = true;
-
   // True if every option is in range; otherwise fills `why` (if given).
   bool IsValid(std::string* why = nullptr) const;
 };
@@ -48,7 +47,7 @@ struct CareResult {
   Eigen::VectorXcd closed_loop_eigenvalues;  // eigenvalues of A − BK
   double residual_norm = 0;      // ‖AᵀS + SA − SBR⁻¹BᵀS + Q‖_F
   double relative_residual = 0;  // residual / (‖Q‖ + 2‖A‖‖S‖ + ‖S‖²‖BR⁻¹Bᵀ‖), Frobenius
-  double rcond = 0;              // SLICOT's reciprocal condition estimate of U11
+  double rcond = 0;              // SLICOT's reciprocal condition estimate of the U11 solve
 
   bool usable() const { return status == Status::kConverged; }
   // One line: status, residual, slowest closed-loop pole.
