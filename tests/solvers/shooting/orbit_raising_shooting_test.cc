@@ -1,0 +1,117 @@
+// Multiple shooting on the Bryson & Ho orbit transfer (problems/orbit_raising):
+// the published answer, agreement with collocation, and identical bits for
+// any thread count.
+#include <cmath>
+
+#include <catch2/catch.hpp>
+
+#include "libopt/indirect.h"
+#include "libopt/problems/orbit_raising.h"
+#include "libopt/solvers/collocation.h"
+#include "libopt/solvers/shooting.h"
+
+using namespace libopt;
+
+namespace {
+
+// The same constant-costate guess as the collocation test: states on a
+// straight line from the start to a guessed final orbit, λ̃ = (−1, 0, −1, −1).
+MpbvpSolution constant_costate_guess(const IndirectMpbvp& bvp) {
+  PhaseGuess g;
+  const int M = 21;
+  g.tau = Eigen::VectorXd::LinSpaced(M, 0.0, 1.0);
+  g.x.resize(4, M);
+  for (int j = 0; j < M; ++j) {
+    const double s = g.tau(j);
+    g.x.col(j) << 1.0 + 0.5 * s, 2.5 * s, 0.0, 1.0 - 0.18 * s;
+  }
+  g.lambda = Eigen::Vector4d(-1.0, 0.0, -1.0, -1.0);
+  return bvp.make_guess({g});
+}
+
+double final_radius(const MpbvpSolution& s) {
+  const auto& y = s.phases[0].y;
+  return y(0, y.cols() - 1);
+}
+
+}  // namespace
+
+TEST_CASE("Bryson-Ho orbit transfer by multiple shooting from a constant-costate guess") {
+  const OcpProblem ocp = orbit_raising::make_problem();
+  const IndirectMpbvp bvp(ocp);
+  const MpbvpSolution guess = constant_costate_guess(bvp);
+
+  ShootingOptions options;
+  options.segments_per_phase = 16;
+  const ShootingResult shot = solve_shooting(bvp, guess, options);
+  INFO(shot.summary.full_report());
+  REQUIRE(shot.summary.status == Status::kConverged);
+  CHECK(final_radius(shot.solution) == Approx(1.5252777).epsilon(1e-6));
+  CHECK(shot.summary.boundary_residual <= 1e-8);
+  CHECK(shot.summary.matching_residual <= 1e-8);
+  CHECK(shot.summary.segments == 16);
+  CHECK(shot.summary.failed_segment == -1);
+  // The fine mesh: 10 intervals per segment, shared junctions.
+  REQUIRE(shot.solution.phases[0].tau.size() == 16 * 10 + 1);
+  CHECK(shot.solution.check_shape(bvp).empty());
+
+  SECTION("agrees with collocation") {
+    CollocationOptions co;
+    co.residual_tolerance = 1e-8;
+    const CollocationResult col = solve_collocation(bvp, guess, co);
+    INFO(col.summary.full_report());
+    REQUIRE(col.summary.status == Status::kConverged);
+    CHECK(final_radius(shot.solution) == Approx(final_radius(col.solution)).epsilon(1e-7));
+    // The whole trajectory (states and costates) at 41 points.
+    double worst = 0.0;
+    for (int i = 0; i <= 40; ++i) {
+      const double tau = i / 40.0;
+      const Eigen::VectorXd a = shot.solution.interpolate(0, tau);
+      const Eigen::VectorXd b = col.solution.interpolate(0, tau);
+      worst = std::max(worst, (a - b).cwiseAbs().maxCoeff());
+    }
+    // Both meshes are interpolated linearly: the difference is dominated by
+    // the coarser collocation mesh's interpolation error at off-node points.
+    CHECK(worst <= 1e-3);
+    // At the initial point, where both are exact nodes: the unknown costates.
+    const Eigen::VectorXd a0 = shot.solution.phases[0].y.col(0);
+    const Eigen::VectorXd b0 = col.solution.phases[0].y.col(0);
+    CHECK((a0 - b0).cwiseAbs().maxCoeff() <= 1e-6);
+    CHECK((shot.solution.parameters - col.solution.parameters).cwiseAbs().maxCoeff() <= 1e-6);
+  }
+
+  SECTION("the trajectory layer accepts the shooting solution") {
+    const OcpTrajectory trajectory = bvp.trajectory(shot.solution);
+    INFO(trajectory.error);
+    CHECK(trajectory.ok);
+    // Fixed final time, time-invariant dynamics but time-varying mass: H̃ is
+    // not constant; only check it is finite everywhere.
+    CHECK(trajectory.phases[0].H.allFinite());
+  }
+}
+
+TEST_CASE("multiple shooting gives identical bits with 1 and with 3 threads") {
+  const OcpProblem ocp = orbit_raising::make_problem();
+  const IndirectMpbvp bvp(ocp);
+  const MpbvpSolution guess = constant_costate_guess(bvp);
+  ShootingOptions options;
+  options.segments_per_phase = 7;  // not a multiple of the thread count
+  options.threads = 1;
+  const ShootingResult one = solve_shooting(bvp, guess, options);
+  options.threads = 3;
+  const ShootingResult three = solve_shooting(bvp, guess, options);
+  INFO(one.summary.full_report());
+  INFO(three.summary.full_report());
+  REQUIRE(one.summary.status == Status::kConverged);
+  REQUIRE(three.summary.status == Status::kConverged);
+  CHECK(one.summary.threads == 1);
+  CHECK(three.summary.threads == 3);
+  REQUIRE(one.solution.phases[0].tau.size() == three.solution.phases[0].tau.size());
+  CHECK(one.solution.phases[0].tau == three.solution.phases[0].tau);
+  CHECK(one.solution.phases[0].y == three.solution.phases[0].y);  // bit for bit
+  CHECK(one.solution.parameters == three.solution.parameters);
+  CHECK(one.summary.iterations == three.summary.iterations);
+  CHECK(one.summary.rhs_evaluations == three.summary.rhs_evaluations);
+  CHECK(one.summary.boundary_residual == three.summary.boundary_residual);
+  CHECK(one.summary.matching_residual == three.summary.matching_residual);
+}
