@@ -73,7 +73,7 @@ DesignReport run_design(const DesignCase& design, const CaseOptions& options) {
   for (const auto& [name, s] : methods) {
     if (!s->usable()) {
       r.status = s->status;
-      r.message = name + " failed: " + s->message;
+      r.message = name + " " + libopt::to_string(s->status) + ": " + s->message;
       return r;
     }
   }

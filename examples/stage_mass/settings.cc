@@ -98,7 +98,7 @@ Settings read_settings(driver::Config& config) {
   read_tradeoff(config, s.tradeoff);
   if (has_design(config)) s.designs = {read_design(config)};
   std::string algorithm = libopt::to_string(s.options.nlopt.algorithm);
-  config.read("solver.nlopt_algorithm", algorithm, {"slsqp", "auglag_lbfgs"});
+  config.read("solver.nlopt_algorithm", algorithm, {"slsqp", "auglag_lbfgs", "auglag_mma"});
   libopt::parse_nlopt_algorithm(algorithm, &s.options.nlopt.algorithm);
   config.read("solver.sweep_points", s.options.sweep.points_per_dimension, 3, 2001);
   config.read("solver.agreement_tolerance", s.options.agreement_tolerance, 1e-15, 1e-2);

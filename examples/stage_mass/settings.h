@@ -16,7 +16,7 @@
 //   structural_ratio = [0.07, 0.05]  # each strictly between 0 and 1
 //
 //   [solver]
-//   nlopt_algorithm = "slsqp"        # or "auglag_lbfgs"
+//   nlopt_algorithm = "slsqp"        # or "auglag_lbfgs", "auglag_mma" (less accurate)
 //   sweep_points = 201               # grid points per alpha
 //   agreement_tolerance = 1e-8       # max lambda difference between methods
 //

@@ -72,7 +72,8 @@ double evaluate(unsigned n, const double* x, double* gradient, void* data) {
 nlopt_algorithm to_nlopt(NloptAlgorithm a) {
   switch (a) {
     case NloptAlgorithm::kSlsqp: return NLOPT_LD_SLSQP;
-    case NloptAlgorithm::kAugLagLbfgs: return NLOPT_AUGLAG;
+    case NloptAlgorithm::kAugLagLbfgs:
+    case NloptAlgorithm::kAugLagMma: return NLOPT_AUGLAG;
     case NloptAlgorithm::kMma: return NLOPT_LD_MMA;
   }
   return NLOPT_LD_SLSQP;
@@ -118,7 +119,7 @@ std::string problem_error(const NloptProblem& p, const Eigen::VectorXd& x0, cons
     }
   }
   if (o.algorithm == NloptAlgorithm::kMma && !p.equalities.empty()) {
-    return "algorithm mma takes no equality constraints: use slsqp or auglag_lbfgs";
+    return "algorithm mma takes no equality constraints: use slsqp, auglag_lbfgs or auglag_mma";
   }
   return "";
 }
@@ -179,8 +180,9 @@ NloptResult nlopt_minimize(const NloptProblem& problem, const Eigen::VectorXd& x
   run.options = &options;
   run.opt = opt.get();
   set_stopping(opt.get(), options);
-  if (options.algorithm == NloptAlgorithm::kAugLagLbfgs) {
-    OptPtr local(nlopt_create(NLOPT_LD_LBFGS, n));
+  if (options.algorithm == NloptAlgorithm::kAugLagLbfgs || options.algorithm == NloptAlgorithm::kAugLagMma) {
+    OptPtr local(nlopt_create(
+        options.algorithm == NloptAlgorithm::kAugLagLbfgs ? NLOPT_LD_LBFGS : NLOPT_LD_MMA, n));
     set_stopping(local.get(), options);
     nlopt_set_local_optimizer(opt.get(), local.get());  // NLopt copies it
   }

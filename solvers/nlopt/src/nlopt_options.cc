@@ -10,13 +10,15 @@ std::string to_string(NloptAlgorithm algorithm) {
   switch (algorithm) {
     case NloptAlgorithm::kSlsqp: return "slsqp";
     case NloptAlgorithm::kAugLagLbfgs: return "auglag_lbfgs";
+    case NloptAlgorithm::kAugLagMma: return "auglag_mma";
     case NloptAlgorithm::kMma: return "mma";
   }
   return "unknown";
 }
 
 bool parse_nlopt_algorithm(const std::string& name, NloptAlgorithm* algorithm) {
-  for (NloptAlgorithm a : {NloptAlgorithm::kSlsqp, NloptAlgorithm::kAugLagLbfgs, NloptAlgorithm::kMma}) {
+  for (NloptAlgorithm a : {NloptAlgorithm::kSlsqp, NloptAlgorithm::kAugLagLbfgs, NloptAlgorithm::kAugLagMma,
+                           NloptAlgorithm::kMma}) {
     if (to_string(a) == name) {
       if (algorithm) *algorithm = a;
       return true;

@@ -56,9 +56,10 @@ TEST_CASE("SLSQP solves an equality-constrained quadratic") {
   CHECK(r.summary.evaluations > 0);
 }
 
-TEST_CASE("the augmented Lagrangian with L-BFGS solves the same problem") {
+TEST_CASE("the augmented Lagrangian (L-BFGS and MMA inside) solves the same problem") {
+  for (NloptAlgorithm a : {NloptAlgorithm::kAugLagLbfgs, NloptAlgorithm::kAugLagMma}) {
   NloptOptions o;
-  o.algorithm = NloptAlgorithm::kAugLagLbfgs;
+  o.algorithm = a;
   o.ftol_rel = 1e-10;
   o.xtol_rel = 1e-8;
   o.feasibility_tolerance = 1e-6;
@@ -69,6 +70,7 @@ TEST_CASE("the augmented Lagrangian with L-BFGS solves the same problem") {
   CHECK(r.summary.status == Status::kConverged);
   CHECK(r.x[0] == Approx(0).margin(1e-5));
   CHECK(r.x[1] == Approx(1).margin(1e-5));
+  }
 }
 
 TEST_CASE("bounds are honoured and an active bound is reached") {
@@ -106,7 +108,8 @@ TEST_CASE("inequality constraints with SLSQP and MMA") {
 }
 
 TEST_CASE("algorithm names round-trip") {
-  for (NloptAlgorithm a : {NloptAlgorithm::kSlsqp, NloptAlgorithm::kAugLagLbfgs, NloptAlgorithm::kMma}) {
+  for (NloptAlgorithm a : {NloptAlgorithm::kSlsqp, NloptAlgorithm::kAugLagLbfgs, NloptAlgorithm::kAugLagMma,
+                          NloptAlgorithm::kMma}) {
     NloptAlgorithm b = NloptAlgorithm::kMma;
     REQUIRE(libopt::parse_nlopt_algorithm(libopt::to_string(a), &b));
     CHECK(b == a);
@@ -134,7 +137,7 @@ TEST_CASE("invalid options and problems give kInvalidInput with the reason") {
   r = libopt::nlopt_minimize(projected_point(), Eigen::Vector2d(0, 0), mma);
   CHECK(r.summary.status == Status::kInvalidInput);
   CHECK(r.summary.message ==
-        "invalid problem: algorithm mma takes no equality constraints: use slsqp or auglag_lbfgs");
+        "invalid problem: algorithm mma takes no equality constraints: use slsqp, auglag_lbfgs or auglag_mma");
 
   auto p = projected_point();
   p.lower = Eigen::Vector3d(0, 0, 0);

@@ -39,10 +39,12 @@ struct NloptProblem {
 
 enum class NloptAlgorithm {
   kSlsqp,                // NLOPT_LD_SLSQP: sequential quadratic programming (Kraft)
-  kAugLagLbfgs,          // NLOPT_AUGLAG around NLOPT_LD_LBFGS (equality-capable)
+  kAugLagLbfgs,          // NLOPT_AUGLAG around NLOPT_LD_LBFGS: fast, but its line
+                         // search can fail (FAILURE) at tight tolerances
+  kAugLagMma,            // NLOPT_AUGLAG around NLOPT_LD_MMA: robust, slow to high accuracy
   kMma,                  // NLOPT_LD_MMA: inequality constraints only
 };
-std::string to_string(NloptAlgorithm algorithm);  // "slsqp", "auglag_lbfgs", "mma"
+std::string to_string(NloptAlgorithm algorithm);  // "slsqp", "auglag_lbfgs", "auglag_mma", "mma"
 // Parses a name of to_string(); false if unknown.
 bool parse_nlopt_algorithm(const std::string& name, NloptAlgorithm* algorithm);
 
