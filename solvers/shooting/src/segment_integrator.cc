@@ -15,6 +15,11 @@
 namespace libopt::shooting {
 namespace {
 
+// Smallest CVODES step, relative to the segment length. Far below any step
+// a smooth segment needs at rtol = 1e-15, it stops CVODES from creeping
+// towards a singularity or the edge of the rhs' domain until t + h = t.
+constexpr double kMinStepFraction = 1e-13;
+
 std::string format_double(double v) {
   char buffer[32];
   std::snprintf(buffer, sizeof buffer, "%.10g", v);
@@ -53,6 +58,14 @@ struct CallbackData {
     return false;
   }
 
+  // Mpbvp::rhs returned false: NaN/Inf if its message says so (as
+  // libopt::newton classifies it), else an evaluation failure.
+  bool refused(double tau) {
+    const Status status = rhs_error.find("NaN") != std::string::npos ? Status::kNanDetected
+                                                                      : Status::kEvaluationFailure;
+    return fail(status, tau, "the problem's right-hand side failed: " + rhs_error);
+  }
+
   // Blow-up and NaN checks of a state.
   bool check_state(double tau, const Eigen::Ref<const Eigen::VectorXd>& y) {
     for (int i = 0; i < d; ++i) {
@@ -75,7 +88,7 @@ struct CallbackData {
     ++rhs_evaluations;
     rhs_error.clear();
     if (!problem->rhs(phase, tau, y, *parameters, F, nullptr, nullptr, &rhs_error))
-      return fail(Status::kNanDetected, tau, "the problem's right-hand side failed: " + rhs_error);
+      return refused(tau);
     if (F.size() != d)
       return fail(Status::kSolverFailure, tau,
                   "the problem's right-hand side returned " + std::to_string(F.size()) +
@@ -99,7 +112,7 @@ struct CallbackData {
     rhs_error.clear();
     if (!problem->rhs(phase, tau, y, *parameters, F, &dF_dy, np > 0 ? &dF_dp : nullptr,
                       &rhs_error))
-      return fail(Status::kNanDetected, tau, "the problem's right-hand side failed: " + rhs_error);
+      return refused(tau);
     if (F.size() != d || dF_dy.rows() != d || dF_dy.cols() != d ||
         (np > 0 && (dF_dp.rows() != d || dF_dp.cols() != np)))
       return fail(Status::kSolverFailure, tau,
@@ -115,12 +128,24 @@ struct CallbackData {
 };
 
 // Callback return codes: 0 success, > 0 recoverable (CVODES retries with a
-// smaller step and gives up after repeated failures), < 0 fatal.
+// smaller step and gives up after repeated failures, or when the step would
+// fall below the minimum step set in integrate()), < 0 fatal. A refused
+// evaluation (Mpbvp::rhs false) or NaN/Inf is recoverable: it often comes
+// from a trial point beyond the solution's domain, which a smaller step
+// avoids. Passing the blow-up bound is fatal (no trial point of a bounded
+// solution gets there; retrying near a singularity only grinds the step).
+int failure_code(const CallbackData& data) {
+  return data.failure_status == Status::kSegmentBlowUp ||
+                 data.failure_status == Status::kSolverFailure
+             ? -1
+             : 1;
+}
+
 int rhs_callback(sunrealtype tau, N_Vector y, N_Vector ydot, void* user_data) {
   auto* data = static_cast<CallbackData*>(user_data);
   try {
     const Eigen::Map<const Eigen::VectorXd> ym(N_VGetArrayPointer(y), data->d);
-    if (!data->value(tau, ym)) return 1;
+    if (!data->value(tau, ym)) return failure_code(*data);
     Eigen::Map<Eigen::VectorXd>(N_VGetArrayPointer(ydot), data->d) = data->F;
     return 0;
   } catch (const std::exception& e) {
@@ -136,7 +161,7 @@ int jacobian_callback(sunrealtype tau, N_Vector y, N_Vector /*fy*/, SUNMatrix J,
   auto* data = static_cast<CallbackData*>(user_data);
   try {
     const Eigen::Map<const Eigen::VectorXd> ym(N_VGetArrayPointer(y), data->d);
-    if (!data->derivatives(tau, ym)) return 1;
+    if (!data->derivatives(tau, ym)) return failure_code(*data);
     // SUNDenseMatrix stores its columns contiguously, like Eigen.
     Eigen::Map<Eigen::MatrixXd>(SUNDenseMatrix_Data(J), data->d, data->d) = data->dF_dy;
     return 0;
@@ -155,7 +180,7 @@ int sensitivity_callback(int Ns, sunrealtype tau, N_Vector y, N_Vector /*ydot*/,
   try {
     const int d = data->d;
     const Eigen::Map<const Eigen::VectorXd> ym(N_VGetArrayPointer(y), d);
-    if (!data->derivatives(tau, ym)) return 1;
+    if (!data->derivatives(tau, ym)) return failure_code(*data);
     for (int i = 0; i < Ns; ++i) {
       const Eigen::Map<const Eigen::VectorXd> s(N_VGetArrayPointer(yS[i]), d);
       Eigen::Map<Eigen::VectorXd> sdot(N_VGetArrayPointer(ySdot[i]), d);
@@ -259,7 +284,9 @@ SegmentOutcome integrate(SUNContext context, const Mpbvp& problem, const Segment
     return setup_failed("CVodeInit");
   if (CVodeSetUserData(cv.memory, &data) != CV_SUCCESS ||
       CVodeSStolerances(cv.memory, options.rtol, options.atol) != CV_SUCCESS ||
-      CVodeSetStopTime(cv.memory, request.tau_end) != CV_SUCCESS)
+      CVodeSetStopTime(cv.memory, request.tau_end) != CV_SUCCESS ||
+      CVodeSetMinStep(cv.memory, kMinStepFraction * (request.tau_end - request.tau_begin)) !=
+          CV_SUCCESS)
     return setup_failed("tolerances / stop time");
   cv.matrix = SUNDenseMatrix(d, d, context);
   if (!cv.matrix) return setup_failed("SUNDenseMatrix");
@@ -281,7 +308,7 @@ SegmentOutcome integrate(SUNContext context, const Mpbvp& problem, const Segment
     std::vector<sunrealtype> atol_s(static_cast<size_t>(Ns), options.atol);
     if (CVodeSensInit(cv.memory, Ns, CV_STAGGERED, sensitivity_callback, cv.yS) != CV_SUCCESS ||
         CVodeSensSStolerances(cv.memory, options.rtol, atol_s.data()) != CV_SUCCESS ||
-        CVodeSetSensErrCon(cv.memory, SUNTRUE) != CV_SUCCESS)
+        CVodeSetSensErrCon(cv.memory, options.sensitivity_error_control ? SUNTRUE : SUNFALSE) != CV_SUCCESS)
       return setup_failed("forward sensitivities");
   }
 
@@ -317,6 +344,16 @@ SegmentOutcome integrate(SUNContext context, const Mpbvp& problem, const Segment
       out.tau_failure = t;
       if (!data.check_state(t, y)) return failed(data.failure_status, data.failure_why);
       return failed(Status::kIntegratorFailure, cvodes);
+    }
+    sunrealtype t_internal = t;
+    CVodeGetCurrentTime(cv.memory, &t_internal);
+    if (t != tout || t_internal < tout) {  // defensive: success reported short of tout
+      out.tau_failure = t_internal;
+      if (data.last_failed) return failed(data.failure_status, data.failure_why);
+      return failed(Status::kIntegratorFailure,
+                    "CVODES returned at tau = " + format_double(t_internal) + " before reaching " +
+                        format_double(tout) +
+                        (data.cvodes_messages.empty() ? "" : " (" + data.cvodes_messages + ")"));
     }
     if (!data.check_state(t, y)) {
       out.tau_failure = t;

@@ -168,8 +168,8 @@ ShootingResult solve_shooting(const Mpbvp& problem, const MpbvpSolution& guess,
       sum.boundary_residual = ns.residual_norm;
       // Newton stops at once when the Jacobian cannot be evaluated: that
       // evaluation's failure is the cause, with its own status.
-      if (ns.status == Status::kNanDetected && system.last_evaluation_was_jacobian() &&
-          system.last_failure()) {
+      if ((ns.status == Status::kNanDetected || ns.status == Status::kEvaluationFailure) &&
+          system.last_evaluation_was_jacobian() && system.last_failure()) {
         const SegmentFailure& f = *system.last_failure();
         if (f.segment >= 0) note_failure(f);
         return finish(f.status, "Newton iteration " + std::to_string(ns.iterations - 1) + ": " +

@@ -47,10 +47,17 @@ struct ShootingOptions {
   // 0: std::thread::hardware_concurrency(). Never changes the result.
   int threads = 1;
   ShootingIntegrator integrator = ShootingIntegrator::kAdams;
-  // CVODES tolerances in the MPBVP's (scaled) variables, also applied to
-  // the sensitivities (which are included in CVODES' error test).
+  // CVODES tolerances in the MPBVP's (scaled) variables.
   double rtol = 1e-12;
   double atol = 1e-12;
+  // Include the sensitivities in CVODES' local error test (with rtol,
+  // atol). Off by default: the step sequence is then set by the states
+  // alone, so the states of a Jacobian evaluation are those of a residual
+  // evaluation and Newton's last step solves the same residual it reports
+  // (≈ 1e-13 instead of ≈ 1e-11 with it on), at ~25% fewer steps; the
+  // sensitivities are still integrated on those (tight) steps by the
+  // staggered corrector.
+  bool sensitivity_error_control = false;
   long max_steps = 50000;  // CVODES steps per segment integration
   // A segment "blows up" when max |y| exceeds this along it.
   double blow_up_bound = 1e8;
