@@ -41,6 +41,26 @@ void hessian_second(const A2& s, int count, Eigen::MatrixXd& h) {
   }
 }
 
+template <class Vector>
+void fill_to(Vector& d, int count) {
+  if (d.size() == count) return;
+  const Eigen::Index old = d.size();
+  d.conservativeResize(count);
+  for (Eigen::Index j = old; j < count; ++j) d(j) = 0.0;
+}
+
+template <class A2>
+void normalize_second(A2& s, int count) {
+  fill_to(s.value().derivatives(), count);
+  auto& d = s.derivatives();
+  const Eigen::Index old = d.size();
+  if (old != count) {
+    d.conservativeResize(count);
+    for (Eigen::Index j = old; j < count; ++j) d(j) = typename A2::Scalar(0.0);
+  }
+  for (Eigen::Index j = 0; j < count; ++j) fill_to(d(j).derivatives(), count);
+}
+
 template <class M>
 bool finite(const M& m) {
   return m.size() == 0 || m.allFinite();
@@ -66,6 +86,11 @@ void ad_gradient(const AdDyn2& s, int count, double* row) {
 }
 void ad_hessian(const Ad2& s, int count, Eigen::MatrixXd& h) { hessian_second(s, count, h); }
 void ad_hessian(const AdDyn2& s, int count, Eigen::MatrixXd& h) { hessian_second(s, count, h); }
+
+void normalize(Ad1& s, int count) { fill_to(s.derivatives(), count); }
+void normalize(Ad2& s, int count) { normalize_second(s, count); }
+void normalize(AdDyn1& s, int count) { fill_to(s.derivatives(), count); }
+void normalize(AdDyn2& s, int count) { normalize_second(s, count); }
 
 bool all_finite(const PhaseEvaluation& e) {
   return finite(e.f) && finite(e.df) && std::isfinite(e.L) && finite(e.dL) && finite(e.g) &&

@@ -68,6 +68,8 @@ void ad_gradient(const AdDyn1& s, int count, double* row);
 void ad_gradient(const AdDyn2& s, int count, double* row);
 void ad_hessian(const AdDyn2& s, int count, Eigen::MatrixXd& h);
 bool all_finite(const EventEvaluation& e);
+void normalize(AdDyn1& s, int count);
+void normalize(AdDyn2& s, int count);
 
 }  // namespace internal
 
@@ -131,6 +133,8 @@ class EventAdapter final : public EventModel {
     for (int i = 0; i < npl; ++i) internal::seed(xp(i), x_plus(i), k++, nv);
     for (int i = 0; i < np; ++i) internal::seed(ps(i), p(i), k++, nv);
     call(ts, xm, xp, ps, psi, phi);
+    for (int i = 0; i < psi.size(); ++i) internal::normalize(psi(i), nv);
+    internal::normalize(phi, nv);
     const int nc = static_cast<int>(psi.size());
     out->psi.resize(nc);
     out->dpsi.resize(nc, nv);

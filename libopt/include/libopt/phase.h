@@ -120,6 +120,12 @@ void ad_gradient(const Ad1& s, int count, double* row);
 void ad_gradient(const Ad2& s, int count, double* row);
 void ad_hessian(const Ad2& s, int count, Eigen::MatrixXd& h);
 bool all_finite(const PhaseEvaluation& e);
+// Gives every derivative vector of `s` (at both levels) the full size
+// `count`, filling with zeros. Results the user built from constants carry
+// empty derivative vectors, and Eigen's AutoDiffScalar mis-sizes sums such
+// as `full + w * empty` of nested types; normalised operands avoid that.
+void normalize(Ad1& s, int count);
+void normalize(Ad2& s, int count);
 
 }  // namespace internal
 
@@ -208,6 +214,9 @@ class PhaseAdapter final : public PhaseModel {
     internal::seed(ts, t, all ? k++ : -1, nv);
     for (int i = 0; i < np; ++i) internal::seed(ps(i), p(i), all ? k++ : -1, nv);
     call(ts, xs, us, ps, f, L, g);
+    for (int i = 0; i < f.size(); ++i) internal::normalize(f(i), nv);
+    for (int i = 0; i < g.size(); ++i) internal::normalize(g(i), nv);
+    internal::normalize(L, nv);
 
     const int ng = static_cast<int>(g.size());
     out->f.resize(n);
