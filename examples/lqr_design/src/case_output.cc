@@ -132,14 +132,15 @@ void add_vlm_outputs(const VlmResults& r, driver::OutputFiles& files,
   }
   if (!r.flight.states.empty()) {
     driver::CsvTable flight({"t_s", "theta_ref_deg", "theta_deg", "tracking_error_deg", "q_degps",
-                             "w_mps", "alpha_deg", "gust_mps", "delta_cmd_deg", "delta_deg", "KP",
-                             "KI", "KD"});
+                             "w_mps", "alpha_deg", "gust_mps", "delta_cmd_deg", "delta_cmd_limited_deg",
+                             "delta_deg", "KP", "KI", "KD"});
     for (std::size_t i = 0; i < r.flight.times.size(); ++i) {
       const Eigen::VectorXd& x = r.flight.states[i];
       const auto& s = r.signals[i];
       flight.add_row({r.flight.times[i], s.theta_ref * kDeg, x(libopt::lqr::kTheta) * kDeg,
                       (s.theta_ref - x(libopt::lqr::kTheta)) * kDeg, x(libopt::lqr::kQ) * kDeg,
                       x(libopt::lqr::kW), s.alpha * kDeg, s.gust, s.commanded * kDeg,
+                      std::clamp(s.commanded * kDeg, -r.deflection_limit_deg, r.deflection_limit_deg),
                       x(libopt::lqr::kDeflection) * kDeg, s.gains.KP, s.gains.KI, s.gains.KD});
     }
     files.add_csv("vlm_flight.csv", flight);
@@ -148,8 +149,8 @@ void add_vlm_outputs(const VlmResults& r, driver::OutputFiles& files,
                          "t [s]", "deg"},
                         {"vlm_flight.csv", "t_s", {"tracking_error_deg"}, "tracking error", "t [s]",
                          "deg"},
-                        {"vlm_flight.csv", "t_s", {"delta_cmd_deg", "delta_deg"},
-                         "nozzle deflection (limit 3 deg)", "t [s]", "deg"},
+                        {"vlm_flight.csv", "t_s", {"delta_cmd_limited_deg", "delta_deg"},
+                         "nozzle deflection: limited command and actuator", "t [s]", "deg"},
                         {"vlm_flight.csv", "t_s", {"gust_mps", "alpha_deg"}, "gust and angle of attack",
                          "t [s]", "m/s, deg"}}});
   }

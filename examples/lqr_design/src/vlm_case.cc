@@ -83,6 +83,7 @@ VlmResults run_vlm(const VlmSettings& s) {
   for (const auto& p : r.schedule)
     if (!p.has_authority) r.no_authority_times_s.push_back(p.t_s);
 
+  r.deflection_limit_deg = s.actuator.limit_deg;
   const ScheduledPitchLoop loop(table, r.schedule, s.scenario, s.actuator);
   libopt::OdeOptions ode = s.ode;
   ode.discontinuities = loop.breakpoints();

@@ -43,6 +43,7 @@ struct VlmResults {
   double max_deflection_deg = 0, max_commanded_deflection_deg = 0, max_tracking_error_deg = 0;
   double tailoff_max_deflection_deg = 0, tailoff_max_commanded_deflection_deg = 0;
   bool limit_reached_before_tailoff = false;
+  double deflection_limit_deg = 0;               // the actuator limit that was simulated
   libopt::Status status = libopt::Status::kConverged;
   std::string message;
 };

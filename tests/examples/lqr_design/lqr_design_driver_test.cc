@@ -83,7 +83,7 @@ TEST_CASE("default run writes summary.json with the keys of issue 2") {
   fs::remove_all(dir);
 }
 
-TEST_CASE("--case selects one case and a config overrides the defaults") {
+TEST_CASE("the case option selects one case and a config overrides the defaults") {
   const fs::path dir = scratch("case");
   write(dir / "c.toml", "[vlm]\ndesign_time_s = 50\ngust_peak_mps = 5.0\n");
   const fs::path out = dir / "out";

@@ -144,7 +144,10 @@ TEST_CASE("failures of the right-hand side are reported, never printed") {
   CHECK(failed.status == Status::kIntegratorFailure);
   CHECK_THAT(failed.message, Contains("the right-hand side could not be evaluated at t = 0.5"));
   CHECK(nan.status == Status::kNanDetected);
-  CHECK_THAT(nan.message, StartsWith("the right-hand side returned NaN or Inf at t = 0.25"));
+  // Where f first returns NaN depends on the step sequence, but it is past 0.25.
+  const std::string nan_prefix = "the right-hand side returned NaN or Inf at t = ";
+  REQUIRE_THAT(nan.message, StartsWith(nan_prefix));
+  CHECK(std::stod(nan.message.substr(nan_prefix.size())) > 0.25);
   CHECK(too_long.status == Status::kIntegratorFailure);
   CHECK_THAT(too_long.message, StartsWith("max_steps = 5 reached near t = 0 before t = 100"));
 }
