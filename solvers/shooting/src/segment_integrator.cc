@@ -34,6 +34,10 @@ struct CallbackData {
   int d = 0, np = 0;
   double bound = 0.0;
   Eigen::VectorXd F;
+  // Copies of CVODES' vectors in Eigen-owned (aligned) storage, so that
+  // Eigen's vectorised kernels never depend on where malloc put the
+  // N_Vector data: the bits of a result must not vary between runs.
+  Eigen::VectorXd y, s, sdot;
   // ∂F/∂y, ∂F/∂P at (cache_tau, cache_y): the Jacobian callback and the
   // sensitivity right-hand side are often called at the same point.
   bool cache_valid = false;
@@ -83,7 +87,7 @@ struct CallbackData {
     return true;
   }
 
-  bool value(double tau, const Eigen::Ref<const Eigen::VectorXd>& y) {
+  bool value(double tau, const Eigen::VectorXd& y) {
     if (!check_state(tau, y)) return false;
     ++rhs_evaluations;
     rhs_error.clear();
@@ -101,7 +105,7 @@ struct CallbackData {
     return true;
   }
 
-  bool derivatives(double tau, const Eigen::Ref<const Eigen::VectorXd>& y) {
+  bool derivatives(double tau, const Eigen::VectorXd& y) {
     if (cache_valid && tau == cache_tau && y == cache_y) {
       last_failed = false;
       return true;
@@ -144,8 +148,8 @@ int failure_code(const CallbackData& data) {
 int rhs_callback(sunrealtype tau, N_Vector y, N_Vector ydot, void* user_data) {
   auto* data = static_cast<CallbackData*>(user_data);
   try {
-    const Eigen::Map<const Eigen::VectorXd> ym(N_VGetArrayPointer(y), data->d);
-    if (!data->value(tau, ym)) return failure_code(*data);
+    data->y = Eigen::Map<const Eigen::VectorXd>(N_VGetArrayPointer(y), data->d);
+    if (!data->value(tau, data->y)) return failure_code(*data);
     Eigen::Map<Eigen::VectorXd>(N_VGetArrayPointer(ydot), data->d) = data->F;
     return 0;
   } catch (const std::exception& e) {
@@ -160,8 +164,8 @@ int jacobian_callback(sunrealtype tau, N_Vector y, N_Vector /*fy*/, SUNMatrix J,
                       N_Vector, N_Vector, N_Vector) {
   auto* data = static_cast<CallbackData*>(user_data);
   try {
-    const Eigen::Map<const Eigen::VectorXd> ym(N_VGetArrayPointer(y), data->d);
-    if (!data->derivatives(tau, ym)) return failure_code(*data);
+    data->y = Eigen::Map<const Eigen::VectorXd>(N_VGetArrayPointer(y), data->d);
+    if (!data->derivatives(tau, data->y)) return failure_code(*data);
     // SUNDenseMatrix stores its columns contiguously, like Eigen.
     Eigen::Map<Eigen::MatrixXd>(SUNDenseMatrix_Data(J), data->d, data->d) = data->dF_dy;
     return 0;
@@ -179,13 +183,13 @@ int sensitivity_callback(int Ns, sunrealtype tau, N_Vector y, N_Vector /*ydot*/,
   auto* data = static_cast<CallbackData*>(user_data);
   try {
     const int d = data->d;
-    const Eigen::Map<const Eigen::VectorXd> ym(N_VGetArrayPointer(y), d);
-    if (!data->derivatives(tau, ym)) return failure_code(*data);
+    data->y = Eigen::Map<const Eigen::VectorXd>(N_VGetArrayPointer(y), d);
+    if (!data->derivatives(tau, data->y)) return failure_code(*data);
     for (int i = 0; i < Ns; ++i) {
-      const Eigen::Map<const Eigen::VectorXd> s(N_VGetArrayPointer(yS[i]), d);
-      Eigen::Map<Eigen::VectorXd> sdot(N_VGetArrayPointer(ySdot[i]), d);
-      sdot.noalias() = data->dF_dy * s;
-      if (i >= d) sdot += data->dF_dp.col(i - d);
+      data->s = Eigen::Map<const Eigen::VectorXd>(N_VGetArrayPointer(yS[i]), d);
+      data->sdot.noalias() = data->dF_dy * data->s;
+      if (i >= d) data->sdot += data->dF_dp.col(i - d);
+      Eigen::Map<Eigen::VectorXd>(N_VGetArrayPointer(ySdot[i]), d) = data->sdot;
     }
     return 0;
   } catch (const std::exception& e) {

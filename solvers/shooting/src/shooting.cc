@@ -165,7 +165,6 @@ ShootingResult solve_shooting(const Mpbvp& problem, const MpbvpSolution& guess,
     if (ns.status != Status::kConverged) {
       result.solution = system.segment_starts(z);
       counters();
-      sum.boundary_residual = ns.residual_norm;
       // Newton stops at once when the Jacobian cannot be evaluated: that
       // evaluation's failure is the cause, with its own status.
       if ((ns.status == Status::kNanDetected || ns.status == Status::kEvaluationFailure) &&
@@ -176,6 +175,11 @@ ShootingResult solve_shooting(const Mpbvp& problem, const MpbvpSolution& guess,
                                     f.describe());
       }
       std::string message = ns.message;
+      if (ns.iterations > 0 && std::isfinite(ns.residual_norm)) {
+        std::ostringstream r;
+        r << "; max |F| = " << ns.residual_norm << " at the last Jacobian evaluation";
+        message += r.str();
+      }
       if (system.last_failure())
         message += " (the last rejected trial point: " + system.last_failure()->describe() + ")";
       return finish(ns.status, message);
