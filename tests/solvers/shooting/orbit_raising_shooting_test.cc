@@ -62,21 +62,28 @@ TEST_CASE("Bryson-Ho orbit transfer by multiple shooting from a constant-costate
     INFO(col.summary.full_report());
     REQUIRE(col.summary.status == Status::kConverged);
     CHECK(final_radius(shot.solution) == Approx(final_radius(col.solution)).epsilon(1e-7));
-    // The whole trajectory (states and costates) at 41 points.
+    // The whole trajectory (states and costates) at τ = j/20, a node of both
+    // meshes (collocation refines the 21-point start mesh by splitting; the
+    // shooting mesh has 10 points per segment of 1/16).
     double worst = 0.0;
-    for (int i = 0; i <= 40; ++i) {
-      const double tau = i / 40.0;
-      const Eigen::VectorXd a = shot.solution.interpolate(0, tau);
-      const Eigen::VectorXd b = col.solution.interpolate(0, tau);
-      worst = std::max(worst, (a - b).cwiseAbs().maxCoeff());
+    int compared = 0;
+    auto node = [](const MpbvpPhaseMesh& m, double tau) {
+      for (Eigen::Index i = 0; i < m.tau.size(); ++i)
+        if (std::abs(m.tau(i) - tau) < 1e-12) return i;
+      return Eigen::Index{-1};
+    };
+    for (int j = 0; j <= 20; ++j) {
+      const Eigen::Index a = node(shot.solution.phases[0], j / 20.0);
+      const Eigen::Index b = node(col.solution.phases[0], j / 20.0);
+      REQUIRE(a >= 0);
+      REQUIRE(b >= 0);
+      const Eigen::VectorXd d = shot.solution.phases[0].y.col(a) - col.solution.phases[0].y.col(b);
+      worst = std::max(worst, d.cwiseAbs().maxCoeff());
+      ++compared;
     }
-    // Both meshes are interpolated linearly: the difference is dominated by
-    // the coarser collocation mesh's interpolation error at off-node points.
-    CHECK(worst <= 1e-3);
-    // At the initial point, where both are exact nodes: the unknown costates.
-    const Eigen::VectorXd a0 = shot.solution.phases[0].y.col(0);
-    const Eigen::VectorXd b0 = col.solution.phases[0].y.col(0);
-    CHECK((a0 - b0).cwiseAbs().maxCoeff() <= 1e-6);
+    CHECK(compared == 21);
+    INFO("max |shooting - collocation| at the common nodes: " << worst);
+    CHECK(worst <= 1e-6);
     CHECK((shot.solution.parameters - col.solution.parameters).cwiseAbs().maxCoeff() <= 1e-6);
   }
 
