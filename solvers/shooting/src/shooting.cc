@@ -57,9 +57,13 @@ bool ShootingOptions::validate(std::string* why) const {
 std::string ShootingSummary::brief_report() const {
   std::ostringstream s;
   s << "shooting: " << to_string(status) << ", " << segments << " segments on " << threads
-    << " thread" << (threads == 1 ? "" : "s") << ", " << iterations << " Newton iterations, "
-    << "boundary " << boundary_residual << ", matching " << matching_residual << ", "
-    << wall_time_s << " s";
+    << " thread" << (threads == 1 ? "" : "s") << ", " << iterations << " Newton iterations, ";
+  // The residuals are measured on a returned trajectory only.
+  if (status == Status::kConverged || status == Status::kUnverified)
+    s << "boundary " << boundary_residual << ", matching " << matching_residual << ", ";
+  if (failed_segment >= 0)
+    s << "failed in segment " << failed_segment << " of phase " << failed_phase << ", ";
+  s << wall_time_s << " s";
   return s.str();
 }
 
