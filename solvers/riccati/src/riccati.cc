@@ -128,20 +128,20 @@ CareResult solve_care(const Eigen::MatrixXd& A, const Eigen::MatrixXd& B,
   }
   for (Eigen::Index i = 0; i < n; ++i) {
     if (!(result.closed_loop_eigenvalues(i).real() < 0)) {
-      std::ostringstream m;
-      m << "closed-loop eigenvalue " << result.closed_loop_eigenvalues(i)
+      std::ostringstream why;
+      why << "closed-loop eigenvalue " << result.closed_loop_eigenvalues(i)
         << " is not in the open left half-plane";
       result.status = Status::kUnverified;
-      result.message = m.str();
+      result.message = why.str();
       return result;
     }
   }
   if (result.relative_residual > options.max_relative_residual) {
-    std::ostringstream m;
-    m << "relative Riccati residual " << result.relative_residual << " exceeds "
-      << options.max_relative_residual;
+    std::ostringstream why;
+    why << "relative Riccati residual " << result.relative_residual << " exceeds "
+        << options.max_relative_residual;
     result.status = Status::kUnverified;
-    result.message = m.str();
+    result.message = why.str();
     return result;
   }
   result.status = Status::kConverged;
