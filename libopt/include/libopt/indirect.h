@@ -74,11 +74,10 @@ struct OcpTrajectory {
   std::string error;
 };
 
-// Initial guess per phase in physical units; the costate guess is scaled.
-struct PhaseGuess {
-  Eigen::VectorXd tau;      // mesh on [0, 1]
-  Eigen::MatrixXd x;        // physical states × tau.size()
-  Eigen::VectorXd lambda;   // constant scaled costate λ̃ (empty: zeros)
+// Initial guess per phase: states in physical units and a constant scaled
+// costate λ̃ (empty: zeros).
+struct PhaseGuess : StateGuess {
+  Eigen::VectorXd lambda;
 };
 
 class IndirectMpbvp final : public Mpbvp {

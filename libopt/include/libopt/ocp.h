@@ -51,6 +51,13 @@ struct PhaseOptions {
   std::vector<bool> angle_controls;
 };
 
+// A first guess of one phase's states (physical units) on a mesh of the
+// normalised phase time τ ∈ [0, 1]; solvers take it to start from.
+struct StateGuess {
+  Eigen::VectorXd tau;
+  Eigen::MatrixXd x;  // states × tau.size()
+};
+
 struct EventOptions {
   std::string name;                 // e.g. "staging 1"
   Eigen::VectorXd constraint_scale; // typical magnitudes of ψ; empty: ones

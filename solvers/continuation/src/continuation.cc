@@ -74,7 +74,8 @@ ContinuationResult continue_solution(const MpbvpFamily& family, const Corrector&
                                 ") did not converge: " + c.message);
   }
   result.solution = c.solution;
-  if (options.progress && !options.progress({s_start, 0.0, true, c.iterations, c.message}))
+  if (options.progress &&
+      !options.progress({s_start, 0.0, true, c.iterations, c.message, &result.solution}))
     return finish(Status::kUserAbort, "stopped by the progress callback");
 
   const double direction = s_end >= s_start ? 1.0 : -1.0;
@@ -96,7 +97,8 @@ ContinuationResult continue_solution(const MpbvpFamily& family, const Corrector&
     c = corrector(*problem, guess);
     sum.corrector_iterations += c.iterations;
     const bool ok = c.status == Status::kConverged;
-    if (options.progress && !options.progress({s_try, step, ok, c.iterations, c.message}))
+    if (options.progress &&
+        !options.progress({s_try, step, ok, c.iterations, c.message, ok ? &c.solution : nullptr}))
       return finish(Status::kUserAbort, "stopped by the progress callback at s = " + std::to_string(s));
     if (ok) {
       ++sum.accepted_steps;

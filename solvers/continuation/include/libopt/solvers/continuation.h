@@ -37,6 +37,7 @@ struct ContinuationProgress {
   bool accepted = false;
   int iterations = 0;     // corrector iterations of this try
   std::string message;    // corrector message
+  const MpbvpSolution* solution = nullptr;  // the converged solution when accepted
 };
 
 struct ContinuationOptions {

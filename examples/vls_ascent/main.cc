@@ -1,0 +1,48 @@
+// vls_ascent: optimal ascent of the VLS launcher to a circular orbit.
+//
+//   vls_ascent [--config-name thesis|nominal-3stage|vls-4stage] [--config FILE]
+//              [--method collocation|shooting] [--threads N] [--output DIR]
+//              [--no-plots] [--quiet]
+#include "ascent_solver.h"
+#include "driver/cli.h"
+#include "report.h"
+#include "settings.h"
+
+int main(int argc, char** argv) {
+  CLI::App app{"Minimum-time (or maximum-mass) ascent of the VLS to a circular orbit"};
+  driver::CommonOptions common;
+  driver::add_common_options(app, common);
+  std::string config_name, method;
+  int threads = -1;
+  app.add_option("--config-name", config_name, "vehicle configuration")
+      ->check(CLI::IsMember(libopt::vls::configuration_names()));
+  app.add_option("--method", method, "solver back-end (default: collocation)")
+      ->check(CLI::IsMember({"collocation", "shooting"}));
+  app.add_option("--threads", threads, "threads for multiple shooting (0: all cores)")
+      ->check(CLI::Range(0, 256));
+  return driver::run_driver(app, argc, argv, [&]() -> int {
+    driver::Config file = driver::load_config(common);
+    vls_ascent::Settings settings = vls_ascent::read_settings(file, config_name, method, threads);
+    settings.solve.progress = [&](const std::string& line) { driver::say(common, line); };
+    driver::say(common, "vls_ascent: configuration '" + settings.config_name + "', method " +
+                            settings.solve.method);
+    const vls_ascent::AscentResult result = vls_ascent::solve_ascent(settings.config, settings.solve);
+
+    driver::OutputFiles files(common.output);
+    files.add_json("summary.json",
+                   vls_ascent::summary_json(settings.config_name, settings.solve.method, result));
+    const bool has_trajectory = !result.trajectory.phases.empty();
+    if (has_trajectory) files.add_csv("trajectory.csv", vls_ascent::trajectory_csv(result));
+    files.commit();
+    if (has_trajectory && !common.no_plots) {
+      const std::string why =
+          driver::render_plots(common.output, vls_ascent::figures("VLS " + settings.config_name));
+      if (!why.empty()) driver::say(common, "plots: " + why);
+    }
+    driver::say(common, vls_ascent::final_report(result));
+    driver::say(common, "results in " + common.output);
+    if (result.status == libopt::Status::kConverged) return driver::kExitSolved;
+    if (result.status == libopt::Status::kUnreachable) return driver::kExitNoSolution;
+    return driver::kExitFailed;
+  });
+}

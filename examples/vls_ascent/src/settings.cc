@@ -1,0 +1,69 @@
+#include "settings.h"
+
+#include <stdexcept>
+
+namespace vls_ascent {
+
+using namespace libopt;
+
+Settings read_settings(driver::Config& file, const std::string& cli_config_name,
+                       const std::string& cli_method, int cli_threads) {
+  Settings s;
+  file.read("config_name", s.config_name, vls::configuration_names());
+  if (!cli_config_name.empty()) s.config_name = cli_config_name;
+  s.config = vls::named_configuration(s.config_name);
+  vls::Configuration& c = s.config;
+
+  file.read("solver.method", s.solve.method, {"collocation", "shooting"});
+  file.read("solver.residual_tolerance", s.solve.residual_tolerance, 1e-12, 1e-3);
+  file.read("solver.guess_nodes", s.solve.guess_nodes, 3, 1000);
+  file.read("solver.segments", s.solve.shooting_segments, 1, 1000);
+  file.read("solver.threads", s.solve.threads, 0, 256);
+  if (!cli_method.empty()) s.solve.method = cli_method;
+  if (cli_threads >= 0) s.solve.threads = cli_threads;
+
+  vls::Mission& m = c.mission;
+  file.read_positive("mission.initial_radius_m", m.initial_radius_m);
+  file.read("mission.initial_tangential_mps", m.initial_tangential_mps, -2e4, 2e4);
+  file.read_positive("mission.liftoff_mass_kg", m.liftoff_mass_kg);
+  file.read_positive("mission.target_radius_m", m.target_radius_m);
+  file.read("mission.reference_dry_mass_kg", m.reference_dry_mass_kg, 0.0, 1e9);
+  file.read("mission.coast_before_last_stage", m.coast_before_last_stage);
+  file.read("mission.max_dynamic_pressure_pa", s.solve.problem.max_dynamic_pressure_pa, 0.0, 1e8);
+  file.read("mission.coast_guess_s", s.solve.problem.coast_guess_s, 1.0, 1e5);
+
+  vls::Environment& e = c.environment;
+  file.read_positive("environment.mu", e.mu);
+  file.read_positive("environment.earth_radius_m", e.earth_radius_m);
+  file.read("environment.omega_e", e.omega_e, -1e-2, 1e-2);
+  file.read("environment.latitude_deg", e.latitude_deg, -90.0, 90.0);
+  file.read("environment.reference_area_m2", e.reference_area_m2, 0.0, 1e3);
+  std::string aero = "fits";
+  file.read("environment.aero_model", aero, {"fits", "pchip"});
+  e.aero_model = aero == "pchip" ? vls::AeroModel::kPchipTables : vls::AeroModel::kThesisFits;
+
+  for (size_t i = 0; i < c.stages.size(); ++i) {
+    const std::string t = "stage" + std::to_string(i + 1) + ".";
+    vls::Stage& st = c.stages[i];
+    file.read_positive(t + "propellant_kg", st.propellant_kg);
+    file.read_positive(t + "mass_flow_kgps", st.mass_flow_kgps);
+    file.read_positive(t + "thrust_n", st.thrust_n);
+    file.read(t + "dropped_mass_kg", st.dropped_mass_kg, 0.0, 1e9);
+    file.read(t + "aero_set", st.aero_set, 0, 2);
+  }
+  if (file.has("stage" + std::to_string(c.stages.size() + 1))) {
+    throw driver::ConfigError("config '" + file.source() + "': configuration '" + s.config_name +
+                              "' has " + std::to_string(c.stages.size()) +
+                              " stages; keys stage1 .. stage" + std::to_string(c.stages.size()) +
+                              " only");
+  }
+  file.reject_unknown_keys();
+  try {
+    vls::validate(c);
+  } catch (const std::invalid_argument& err) {
+    throw driver::ConfigError(err.what());
+  }
+  return s;
+}
+
+}  // namespace vls_ascent

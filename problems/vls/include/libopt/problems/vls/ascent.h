@@ -1,0 +1,207 @@
+#pragma once
+// The VLS ascent as a multi-phase optimal-control problem, stated through
+// libopt only (no costates, no derivatives):
+//   x = (r, σ, u, v, m), control β (thrust elevation from the local
+//   horizontal); one phase per stage burn (and a coast before the last
+//   stage when asked); at each burnout the mass reaches its burnout value
+//   and drops the stage structure; the last stage burns until the target
+//   circular orbit (free final time). Objective: minimum time (L = 1) or
+//   maximum final mass (φ = −m(t_f)).
+#include <cmath>
+
+#include <Eigen/Core>
+
+#include "libopt/autodiff.h"
+#include "libopt/ocp.h"
+#include "libopt/problems/vls/atmosphere.h"
+#include "libopt/problems/vls/vehicle.h"
+
+namespace libopt::vls {
+
+// Below this squared relative speed (m²/s²) the angle of attack is
+// undefined and the normal force q S C_N α — which vanishes with q ∝ V_r²
+// together with its gradient — is taken as exactly zero.
+inline constexpr double kStillAirSpeed2 = 1e-12;
+// Regularisation of V_r in the Mach number, so that M is smooth at V_r = 0.
+inline constexpr double kMachSpeedFloor = 1e-3;  // m/s
+
+struct AscentPhase {
+  Environment env;
+  double thrust = 0.0, mass_flow = 0.0;
+  int aero_set = 0;
+  double aero_scale = 1.0;
+  bool minimum_time = true;
+  bool powered = true;
+  double max_dynamic_pressure = 0.0;  // > 0: path constraint q ≤ q_max (direct path)
+
+  int num_states() const { return 5; }
+  int num_controls() const { return powered ? 1 : 0; }
+  int num_path_constraints() const { return max_dynamic_pressure > 0 && aero_set > 0 ? 1 : 0; }
+
+  // Relative wind: speed² and the along/normal components in the local frame.
+  template <class T>
+  T relative_tangential(const Vec<T>& x) const {
+    using std::cos;
+    return x(3) - x(0) * (env.omega_e * std::cos(env.latitude_deg * M_PI / 180.0));
+  }
+  template <class T>
+  T dynamic_pressure(const Vec<T>& x) const {
+    const T w = relative_tangential(x);
+    const T h_km = (x(0) - env.earth_radius_m) / 1000.0;
+    return 0.5 * air_density<T>(h_km) * (x(2) * x(2) + w * w);
+  }
+
+  template <class T>
+  void dynamics(const T& /*t*/, const Vec<T>& x, const Vec<T>& u, const Vec<T>& /*p*/,
+                Vec<T>& dx) const {
+    using std::atan2;
+    using std::cos;
+    using std::sin;
+    using std::sqrt;
+    const T& r = x(0);
+    const T& ur = x(2);
+    const T& v = x(3);
+    const T& m = x(4);
+    const T g = -env.mu / (r * r);
+    dx(0) = ur;
+    dx(1) = v / r;
+    dx(2) = g + v * v / r;
+    dx(3) = -ur * v / r;
+    dx(4) = T(-mass_flow);
+    if (!powered) {
+      dx(4) = 0.0 * r;
+      return;
+    }
+    const T sb = sin(u(0)), cb = cos(u(0));
+    T axial = T(thrust), normal = 0.0 * r;
+    if (aero_set > 0 && aero_scale > 0.0) {
+      const T w = relative_tangential(x);
+      const T vr2 = ur * ur + w * w;
+      const T h_km = (r - env.earth_radius_m) / 1000.0;
+      const T q = 0.5 * air_density<T>(h_km) * vr2;
+      const T mach = sqrt(vr2 + kMachSpeedFloor * kMachSpeedFloor) / speed_of_sound<T>(h_km);
+      T CA, CN;
+      aero_coefficients<T>(aero_set, env.aero_model, mach, CA, CN);
+      const double qs = aero_scale * env.reference_area_m2;
+      axial = axial - qs * q * CA;
+      if (value_of(vr2) > kStillAirSpeed2) {
+        const T alpha = atan2(sb * w - ur * cb, cb * w + ur * sb);
+        normal = qs * q * CN * alpha;
+      }
+    }
+    dx(2) += (axial * sb + normal * cb) / m;
+    dx(3) += (axial * cb - normal * sb) / m;
+  }
+
+  template <class T>
+  T running_cost(const T& t, const Vec<T>&, const Vec<T>&, const Vec<T>&) const {
+    T L = 0.0 * t;
+    if (minimum_time) L += 1.0;
+    return L;
+  }
+
+  template <class T>
+  void path_constraints(const T&, const Vec<T>& x, const Vec<T>&, const Vec<T>&, Vec<T>& g) const {
+    g(0) = dynamic_pressure(x) / max_dynamic_pressure - 1.0;
+  }
+
+  // Closed form of the minimum principle without aerodynamic forces
+  // (thrust against (λ_u, λ_v), eq. 6.3): the start of the control solve.
+  bool control_guess(double, const Eigen::VectorXd&, const Eigen::VectorXd& lambda,
+                     const Eigen::VectorXd&, Eigen::VectorXd& u) const {
+    if (!powered) return false;
+    u.resize(1);
+    u(0) = std::atan2(-lambda(2), -lambda(3));
+    return true;
+  }
+};
+
+struct LaunchState {
+  Eigen::Matrix<double, 5, 1> x0;
+  int num_constraints() const { return 5; }
+  template <class T>
+  void constraints(const T&, const Vec<T>&, const Vec<T>& x, const Vec<T>&, Vec<T>& psi) const {
+    for (int i = 0; i < 5; ++i) psi(i) = x(i) - x0(i);
+  }
+};
+
+// Burnout of a stage: the mass has reached its burnout value, the stage
+// structure is dropped; position and velocity are continuous.
+struct Burnout {
+  double burnout_mass = 0.0, dropped_mass = 0.0;
+  int num_constraints() const { return 6; }
+  template <class T>
+  void constraints(const T&, const Vec<T>& xm, const Vec<T>& xp, const Vec<T>&, Vec<T>& psi) const {
+    for (int i = 0; i < 4; ++i) psi(i) = xp(i) - xm(i);
+    psi(4) = xm(4) - burnout_mass;
+    psi(5) = xp(4) - xm(4) + dropped_mass;
+  }
+};
+
+// End of a coast: ignition of the next stage, all states continuous.
+struct Ignition {
+  int num_constraints() const { return 5; }
+  template <class T>
+  void constraints(const T&, const Vec<T>& xm, const Vec<T>& xp, const Vec<T>&, Vec<T>& psi) const {
+    for (int i = 0; i < 5; ++i) psi(i) = xp(i) - xm(i);
+  }
+};
+
+struct TargetOrbit {
+  double radius = 0.0, mu = 0.0;
+  bool maximise_mass = false;
+  int num_constraints() const { return 3; }
+  template <class T>
+  void constraints(const T&, const Vec<T>& x, const Vec<T>&, const Vec<T>&, Vec<T>& psi) const {
+    psi(0) = x(0) - radius;
+    psi(1) = x(2);
+    psi(2) = x(3) - std::sqrt(mu / radius);
+  }
+  template <class T>
+  T cost(const T& t, const Vec<T>& x, const Vec<T>&, const Vec<T>&) const {
+    T phi = 0.0 * t;
+    if (maximise_mass) phi -= x(4);
+    return phi;
+  }
+};
+
+// The closest the vehicle comes to the target when it cannot reach it:
+// all stages burn out, an unpowered coast follows, and the vehicle arrives
+// horizontally at the target radius as fast as it can:
+//   maximise v(t_f) subject to r = r_f, u = 0 at the end of the coast.
+// The miss is then v(t_f) − sqrt(μ/r_f) < 0.
+struct FastestArrival {
+  double radius = 0.0;
+  int num_constraints() const { return 2; }
+  template <class T>
+  void constraints(const T&, const Vec<T>& x, const Vec<T>&, const Vec<T>&, Vec<T>& psi) const {
+    psi(0) = x(0) - radius;
+    psi(1) = x(2);
+  }
+  template <class T>
+  T cost(const T&, const Vec<T>& x, const Vec<T>&, const Vec<T>&) const {
+    return -x(3);
+  }
+};
+
+struct AscentOptions {
+  double max_dynamic_pressure_pa = 0.0;  // > 0: q cap as a path constraint (direct path)
+  double coast_guess_s = 800.0;          // initial guess of the coast length
+  bool fastest_arrival = false;          // closest approach instead (see FastestArrival)
+};
+
+// Phase layout of a configuration.
+struct PhaseLayout {
+  std::vector<int> stage_of_phase;  // −1 for the coast
+  int coast_phase = -1;
+  int num_phases() const { return static_cast<int>(stage_of_phase.size()); }
+};
+// `trailing_coast`: an unpowered phase after the last burnout (the
+// fastest-arrival problem).
+PhaseLayout phase_layout(const Configuration& c, bool trailing_coast = false);
+
+// The multi-phase statement. Event times (burnouts, ignition, arrival) are
+// free; their guesses come from the burn times.
+OcpProblem make_problem(const Configuration& c, const AscentOptions& options = {});
+
+}  // namespace libopt::vls

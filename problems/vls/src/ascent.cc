@@ -1,0 +1,100 @@
+#include "libopt/problems/vls/ascent.h"
+
+#include <stdexcept>
+
+namespace libopt::vls {
+
+PhaseLayout phase_layout(const Configuration& c, bool trailing_coast) {
+  PhaseLayout layout;
+  const int n = static_cast<int>(c.stages.size());
+  for (int i = 0; i < n; ++i) {
+    if (i == n - 1 && c.mission.coast_before_last_stage) {
+      layout.coast_phase = layout.num_phases();
+      layout.stage_of_phase.push_back(-1);
+    }
+    layout.stage_of_phase.push_back(i);
+  }
+  if (trailing_coast) layout.stage_of_phase.push_back(-1);
+  return layout;
+}
+
+OcpProblem make_problem(const Configuration& c, const AscentOptions& options) {
+  validate(c);
+  const PhaseLayout layout = phase_layout(c, options.fastest_arrival);
+  const bool min_time =
+      c.mission.objective == Objective::kMinimumTime && !options.fastest_arrival;
+  OcpProblem ocp;
+  ocp.set_time_scale(100.0);
+  ocp.set_cost_scale(options.fastest_arrival ? 1e3 : min_time ? 100.0 : 1000.0);
+  Eigen::VectorXd state_scale(5);
+  state_scale << 1e6, 1.0, 1e3, 1e3, 1e4;
+  for (int k = 0; k < layout.num_phases(); ++k) {
+    const int si = layout.stage_of_phase[k];
+    AscentPhase phase;
+    phase.env = c.environment;
+    phase.minimum_time = min_time;
+    PhaseOptions po;
+    po.state_names = {"r", "sigma", "u", "v", "m"};
+    po.state_scale = state_scale;
+    if (si < 0) {
+      phase.powered = false;
+      po.name = "coast";
+    } else {
+      const Stage& s = c.stages[si];
+      phase.thrust = s.thrust_n;
+      phase.mass_flow = s.mass_flow_kgps;
+      phase.aero_set = s.aero_set;
+      phase.aero_scale = c.aero_scale;
+      phase.max_dynamic_pressure = options.max_dynamic_pressure_pa;
+      po.name = s.name;
+      po.control_names = {"beta"};
+      po.angle_controls = {true};
+    }
+    ocp.add_phase(make_phase(phase), po);
+  }
+  // Events.
+  LaunchState launch;
+  launch.x0 << c.mission.initial_radius_m, 0.0, 0.0, c.mission.initial_tangential_mps,
+      c.mission.liftoff_mass_kg;
+  EventOptions eo;
+  eo.name = "lift-off";
+  eo.constraint_scale = state_scale;
+  ocp.set_event(0, make_event(launch), EventTime::fixed(0.0), eo);
+  const std::vector<double> burnout = burnout_masses(c);
+  double t = 0.0;
+  for (int k = 0; k + 1 < layout.num_phases(); ++k) {
+    const int si = layout.stage_of_phase[k];
+    EventOptions ev;
+    if (si < 0) {
+      t += options.coast_guess_s;
+      ev.name = "ignition of " + c.stages[layout.stage_of_phase[k + 1]].name;
+      ev.constraint_scale = state_scale;
+      ocp.set_event(k + 1, make_event(Ignition{}), EventTime::free_time(t, 0.0, 1e5), ev);
+    } else {
+      const Stage& s = c.stages[si];
+      t += s.burn_time_s();
+      ev.name = "burnout of " + s.name;
+      ev.constraint_scale.resize(6);
+      ev.constraint_scale << 1e6, 1.0, 1e3, 1e3, 1e4, 1e4;
+      ocp.set_event(k + 1, make_event(Burnout{burnout[si], s.dropped_mass_kg}),
+                    EventTime::free_time(t, 0.0, 1e5), ev);
+    }
+  }
+  const Stage& last = c.stages.back();
+  EventOptions fe;
+  if (options.fastest_arrival) {
+    fe.name = "arrival at the target radius (fastest, after a coast)";
+    fe.constraint_scale = Eigen::Vector2d(1e6, 1e3);
+    ocp.set_event(layout.num_phases(), make_event(FastestArrival{c.mission.target_radius_m}),
+                  EventTime::free_time(t + 300.0, 0.0, 1e5), fe);
+    return ocp;
+  }
+  fe.name = "orbit insertion";
+  fe.constraint_scale = Eigen::Vector3d(1e6, 1e3, 1e3);
+  ocp.set_event(layout.num_phases(),
+                make_event(TargetOrbit{c.mission.target_radius_m, c.environment.mu, !min_time}),
+                EventTime::free_time(t + 0.9 * last.burn_time_s(), 0.0, 1e5), fe);
+  return ocp;
+}
+
+}  // namespace libopt::vls
