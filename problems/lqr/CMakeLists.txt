@@ -17,5 +17,6 @@ libopt_add_module(lqr
     src/vlm_table.cc
     "${CMAKE_CURRENT_BINARY_DIR}/vlm_builtin_table.cc"
     src/pitch_design.cc
-    src/pitch_simulation.cc)
+    src/pitch_simulation.cc
+    src/finite_horizon.cc)
 install(FILES "${LQR_VLM_CSV}" DESTINATION "${CMAKE_INSTALL_DATADIR}/libopt/lqr")
