@@ -2,7 +2,7 @@
 // through the public API — state the problem once, generate the indirect
 // MPBVP, solve it with a chosen back-end, report.
 //
-//   orbit_raising [--method collocation] [--config FILE] [--output DIR]
+//   orbit_raising [--method collocation|shooting] [--threads N] [--config FILE] [--output DIR]
 #include <chrono>
 #include <cmath>
 
@@ -12,6 +12,7 @@
 #include "libopt/indirect.h"
 #include "libopt/problems/orbit_raising.h"
 #include "libopt/solvers/collocation.h"
+#include "libopt/solvers/shooting.h"
 
 using namespace libopt;
 
@@ -21,6 +22,7 @@ struct Settings {
   orbit_raising::Parameters problem;
   double residual_tolerance = 1e-8;
   int guess_nodes = 21;
+  int segments = 16;
 };
 
 Settings read_settings(driver::Config& config) {
@@ -33,6 +35,7 @@ Settings read_settings(driver::Config& config) {
   config.read_positive("problem.initial_radius", s.problem.initial_radius);
   config.read("solver.residual_tolerance", s.residual_tolerance, 1e-12, 1e-2);
   config.read("solver.guess_nodes", s.guess_nodes, 3, 10000);
+  config.read("solver.segments", s.segments, 1, 10000);
   config.reject_unknown_keys();
   orbit_raising::validate(s.problem);
   return s;
@@ -62,35 +65,63 @@ int main(int argc, char** argv) {
   driver::CommonOptions common;
   driver::add_common_options(app, common);
   std::string method = "collocation";
-  app.add_option("--method", method, "solver back-end")->check(CLI::IsMember({"collocation"}));
+  int threads = 1;
+  app.add_option("--method", method, "solver back-end")
+      ->check(CLI::IsMember({"collocation", "shooting"}));
+  app.add_option("--threads", threads, "threads for multiple shooting (0: all cores)")
+      ->check(CLI::Range(0, 256));
   return driver::run_driver(app, argc, argv, [&]() -> int {
     driver::Config config = driver::load_config(common);
     const Settings settings = read_settings(config);
 
     const auto start = std::chrono::steady_clock::now();
     IndirectMpbvp bvp(orbit_raising::make_problem(settings.problem));
-    CollocationOptions options;
-    options.residual_tolerance = settings.residual_tolerance;
-    const CollocationResult result = solve_collocation(bvp, initial_guess(bvp, settings), options);
-    const OcpTrajectory trajectory = bvp.trajectory(result.solution);
+    // The same MPBVP, either back-end.
+    Status status;
+    std::string message, report;
+    int iterations;
+    double boundary_residual;
+    MpbvpSolution solution;
+    if (method == "shooting") {
+      ShootingOptions options;
+      options.segments_per_phase = settings.segments;
+      options.threads = threads;
+      const ShootingResult r = solve_shooting(bvp, initial_guess(bvp, settings), options);
+      status = r.summary.status;
+      message = r.summary.message;
+      report = r.summary.brief_report();
+      iterations = r.summary.iterations;
+      boundary_residual = std::max(r.summary.boundary_residual, r.summary.matching_residual);
+      solution = r.solution;
+    } else {
+      CollocationOptions options;
+      options.residual_tolerance = settings.residual_tolerance;
+      const CollocationResult r = solve_collocation(bvp, initial_guess(bvp, settings), options);
+      status = r.summary.status;
+      message = r.summary.message;
+      report = r.summary.brief_report();
+      iterations = r.summary.newton_iterations;
+      boundary_residual = r.summary.boundary_residual;
+      solution = r.solution;
+    }
+    const OcpTrajectory trajectory = bvp.trajectory(solution);
     const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 
-    const bool solved = result.summary.status == Status::kConverged && trajectory.ok;
+    const bool solved = status == Status::kConverged && trajectory.ok;
     const auto& phase = trajectory.phases[0];
     const double r_final = phase.x(0, phase.x.cols() - 1);
-    driver::say(common, result.summary.brief_report());
+    driver::say(common, report);
     driver::say(common, "r(t_f) = " + std::to_string(r_final));
 
     nlohmann::json summary = {
-        {"status", solved ? "converged" : to_string(result.summary.status == Status::kConverged
-                                                         ? Status::kUnverified
-                                                         : result.summary.status)},
-        {"message", trajectory.ok ? result.summary.message : trajectory.error},
+        {"status", solved ? "converged"
+                          : to_string(status == Status::kConverged ? Status::kUnverified : status)},
+        {"message", trajectory.ok ? message : trajectory.error},
         {"method", method},
         {"r_final", r_final},
-        {"iterations", result.summary.newton_iterations},
-        {"mesh_points", result.summary.mesh_points},
-        {"boundary_residual_max", result.summary.boundary_residual},
+        {"iterations", iterations},
+        {"mesh_points", phase.t.size()},
+        {"boundary_residual_max", boundary_residual},
         {"wall_time_s", wall},
     };
     driver::CsvTable csv({"t", "r", "theta", "u", "v", "phi_deg", "lambda_r", "lambda_theta",

@@ -33,6 +33,18 @@ TEST_CASE("orbit_raising writes a converged summary with the documented keys") {
   fs::remove_all(out);
 }
 
+TEST_CASE("orbit_raising --method shooting reaches the same radius") {
+  const fs::path out = scratch("shooting");
+  REQUIRE(run_program(std::string(ORBIT_RAISING_EXE) + " --method shooting --threads 2 --no-plots --output " +
+                      out.string()) == 0);
+  std::ifstream in(out / "summary.json");
+  const nlohmann::json s = nlohmann::json::parse(in);
+  CHECK(s.at("status") == "converged");
+  CHECK(s.at("method") == "shooting");
+  CHECK(s.at("r_final").get<double>() == Approx(1.5252777).epsilon(1e-6));
+  fs::remove_all(out);
+}
+
 TEST_CASE("orbit_raising rejects bad input with exit code 2 and writes nothing") {
   const fs::path out = scratch("bad");
   const fs::path config = fs::temp_directory_path() / "libopt_orbit_bad.toml";
