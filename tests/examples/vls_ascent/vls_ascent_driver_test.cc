@@ -1,0 +1,68 @@
+#include <filesystem>
+#include <fstream>
+
+#include <catch2/catch.hpp>
+#include <nlohmann/json.hpp>
+
+#include "run_program.h"
+
+namespace fs = std::filesystem;
+using libopt::testing::run_program;
+
+namespace {
+
+fs::path scratch(const std::string& name) {
+  const fs::path p = fs::temp_directory_path() / ("libopt_vls_driver_" + name);
+  fs::remove_all(p);
+  return p;
+}
+
+}  // namespace
+
+TEST_CASE("vls_ascent writes the summary keys, the trajectory and exit code 0") {
+  const fs::path out = scratch("default");
+  REQUIRE(run_program(std::string(VLS_ASCENT_EXE) + " --quiet --no-plots --output " + out.string()) == 0);
+  std::ifstream in(out / "summary.json");
+  const nlohmann::json s = nlohmann::json::parse(in);
+  for (const char* key : {"status", "config", "method", "final_time_s", "final_mass_kg", "payload_kg",
+                          "staging_times_s", "coast_s", "boundary_residual_max", "hamiltonian_max_abs",
+                          "resimulation_error", "max_dynamic_pressure_pa", "wall_time_s"})
+    CHECK(s.contains(key));
+  CHECK(s.at("status") == "converged");
+  CHECK(s.at("config") == "thesis");
+  CHECK(s.at("payload_kg").get<double>() ==
+        Approx(s.at("final_mass_kg").get<double>() - 1219.0));
+  CHECK(s.at("resimulation_error").contains("r_m"));
+  std::ifstream csv(out / "trajectory.csv");
+  std::string header;
+  std::getline(csv, header);
+  CHECK(header.rfind("t_s,phase,r_m,sigma_deg,u_mps,v_mps,m_kg,beta_deg,lambda_r", 0) == 0);
+  fs::remove_all(out);
+}
+
+TEST_CASE("vls_ascent: the nominal vehicle exits 3 with the evidence in the summary") {
+  const fs::path out = scratch("nominal");
+  REQUIRE(run_program(std::string(VLS_ASCENT_EXE) + " --quiet --config-name nominal-3stage --output " +
+                      out.string()) == 3);
+  std::ifstream in(out / "summary.json");
+  const nlohmann::json s = nlohmann::json::parse(in);
+  CHECK(s.at("status") == "unreachable");
+  CHECK(s.at("unreachable").at("last_stage_propellant_needed_kg").get<double>() > 4452.0);
+  CHECK(s.at("delta_v_budget").at("ideal_mps").get<double>() < 7044.0);
+  fs::remove_all(out);
+}
+
+TEST_CASE("vls_ascent rejects bad input with exit code 2 and writes nothing") {
+  const fs::path out = scratch("bad");
+  const fs::path config = fs::temp_directory_path() / "libopt_vls_bad.toml";
+  SECTION("unknown key") { std::ofstream(config) << "[mission]\ntarget_radius = 7e6\n"; }
+  SECTION("wrong type") { std::ofstream(config) << "[stage1]\nthrust_n = 'big'\n"; }
+  SECTION("impossible boundary condition") { std::ofstream(config) << "[mission]\ntarget_radius_m = 6.0e6\n"; }
+  SECTION("stage the configuration does not have") { std::ofstream(config) << "[stage4]\nthrust_n = 1.0\n"; }
+  SECTION("malformed") { std::ofstream(config) << "config_name = \n"; }
+  CHECK(run_program(std::string(VLS_ASCENT_EXE) + " --config " + config.string() + " --output " +
+                    out.string()) == 2);
+  CHECK_FALSE(fs::exists(out));
+  CHECK(run_program(std::string(VLS_ASCENT_EXE) + " --config-name vls-9stage --output " + out.string()) == 2);
+  CHECK_FALSE(fs::exists(out));
+}
