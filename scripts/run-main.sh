@@ -5,6 +5,6 @@
 # to the driver.
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
-main_job=${LIBOPT_MAIN_JOB:-lqr_design}
+main_job=${LIBOPT_MAIN_JOB:-vls_ascent}
 TARGETS=$main_job "$root/scripts/build.sh"
 exec "$root/build/examples/$main_job/$main_job" "$@"
