@@ -1,0 +1,121 @@
+#pragma once
+// Direct transcription of a multi-phase OcpProblem (libopt/ocp.h) into a
+// sparse NLP, solved by Ipopt.
+//
+// Scheme: separated Hermite–Simpson on each phase's normalised time
+// τ ∈ [0, 1], in the solvers' scaled variables (libopt/scaling.h). The NLP
+// variables are the scaled states and the controls at the mesh nodes and at
+// the interval midpoints, and the free event times (scaled). Per interval
+//   x̃_{j+1} − x̃_j − Δ/6 (f̃_j + 4 f̃_m + f̃_{j+1}) = 0        (Simpson)
+//   x̃_m − (x̃_j + x̃_{j+1})/2 − Δ/8 (f̃_j − f̃_{j+1}) = 0     (Hermite)
+// with Δ = Δτ (t̃_{k+1} − t̃_k); path constraints g ≤ 0 at nodes and
+// midpoints; event constraints ψ̃_e = 0 (linkage with jumps); bounds on
+// states, controls and free times; J̃ = Σ φ̃_e + Σ Simpson(L̃).
+// The constraint Jacobian and the Lagrangian Hessian are exact, assembled
+// from the AD per-point and per-event blocks on a sparsity pattern built
+// once per mesh.
+//
+// Costate estimates: with the defects in this integrated form, the scaled
+// costate at interval midpoint m_j is λ̃ ≈ −μ_j (μ_j the Simpson-defect
+// multipliers); node values are interpolated between midpoints, and the
+// phase ends come from the event conditions λ̃(t_e⁺) = −∂Φ̃_e/∂x̃⁺,
+// λ̃(t_e⁻) = ∂Φ̃_e/∂x̃⁻ with Φ̃_e = φ̃_e + ν̃_eᵀψ̃_e, ν̃_e the event-constraint
+// multipliers — the same conventions as IndirectMpbvp (libopt/indirect.h).
+//
+// Mesh refinement: the error estimate of an interval is the defect of the
+// cubic Hermite state interpolant (with the quadratic control interpolant)
+// at the quarter points, integrated over the interval in scaled units;
+// intervals above the target are split and the NLP is re-solved from the
+// interpolated solution.
+//
+// Ipopt's output goes through a journal to `log` only (never to stdout).
+
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "libopt/indirect.h"
+#include "libopt/logging.h"
+#include "libopt/mpbvp.h"
+#include "libopt/ocp.h"
+#include "libopt/status.h"
+
+namespace libopt {
+
+enum class DirectScheme {
+  kHermiteSimpson,  // separated form, fourth order
+};
+std::string to_string(DirectScheme scheme);
+
+struct DirectOptions {
+  DirectScheme scheme = DirectScheme::kHermiteSimpson;
+  int nodes = 21;                 // mesh nodes per phase (≥ 2)
+  std::vector<int> phase_nodes;   // per phase; overrides `nodes` when not empty
+  double tolerance = 1e-8;        // Ipopt tol and constr_viol_tol (scaled NLP)
+  int max_iterations = 3000;      // Ipopt iterations per mesh
+  bool exact_hessian = true;      // false: Ipopt's limited-memory quasi-Newton
+  bool mesh_refinement = true;
+  double mesh_tolerance = 1e-6;   // target of the error estimate (scaled states)
+  int max_refinements = 10;
+  int max_nodes = 5000;           // all phases together
+  int print_level = 0;            // Ipopt print_level (0..12), sent to `log`
+  LogCallback log;
+  // Checks the options; on failure returns false and says why.
+  bool validate(std::string* why) const;
+};
+
+struct DirectSummary {
+  Status status = Status::kSolverFailure;
+  std::string message;
+  std::string ipopt_status;        // Ipopt's return code name of the last solve
+  int iterations = 0;              // Ipopt iterations over all meshes
+  int last_iterations = 0;         // of the last mesh
+  double objective = 0.0;          // J, physical
+  double constraint_violation = 0.0;  // max |c| of the scaled NLP (last solve)
+  int refinements = 0;
+  int mesh_nodes = 0;              // final, all phases (nodes, not midpoints)
+  int variables = 0, constraints = 0;  // of the final NLP
+  double error_estimate = 0.0;     // max over intervals, final mesh
+  bool mesh_converged = false;     // error_estimate ≤ mesh_tolerance
+  double wall_time_s = 0.0;
+  std::string brief_report() const;
+  std::string full_report() const;
+};
+
+// One phase of a direct solution, at all collocation points in time order
+// (nodes and interval midpoints).
+struct DirectPhaseTrajectory {
+  Eigen::VectorXd tau;      // normalised phase time
+  Eigen::VectorXd t;        // s (physical)
+  Eigen::MatrixXd x;        // states × points, physical
+  Eigen::MatrixXd u;        // controls × points
+  Eigen::MatrixXd lambda;   // costate estimates, physical (∂J/∂x)
+  Eigen::VectorXd node_tau; // the mesh nodes (a subset of tau)
+};
+
+struct DirectResult {
+  Status status = Status::kSolverFailure;  // = summary.status
+  std::vector<DirectPhaseTrajectory> phases;
+  Eigen::VectorXd event_times;             // s
+  std::vector<Eigen::VectorXd> nu;         // ν̃ per event (scaled, as IndirectMpbvp's P)
+  std::vector<Eigen::VectorXd> nu_physical;  // ν per event (physical ψ and J)
+  DirectSummary summary;
+};
+
+// Solves `problem` by direct transcription. `guess` (one StateGuess per
+// phase, physical states on τ ∈ [0, 1]) may be null: states are then
+// interpolated linearly between boundary values that satisfy the event
+// constraints in the least-squares sense (from the middle of the bounds),
+// controls are the middle of their bounds (or 0 clamped into them).
+// Invalid problems or options give kInvalidInput with a message.
+DirectResult solve_direct(const OcpProblem& problem, const std::vector<StateGuess>* guess,
+                          const DirectOptions& options = {});
+
+// The one-call handoff: a direct solution as the initial guess of the
+// indirect MPBVP (y = (x̃, λ̃) at all collocation points, P = [free event
+// times scaled; ν̃ per event]) for solve_collocation / solve_shooting.
+// Throws std::invalid_argument when `direct` does not fit `indirect`.
+MpbvpSolution to_indirect_guess(const IndirectMpbvp& indirect, const DirectResult& direct);
+
+}  // namespace libopt

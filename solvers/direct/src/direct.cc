@@ -1,0 +1,282 @@
+#include "libopt/solvers/direct.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <limits>
+#include <memory>
+#include <sstream>
+#include <stdexcept>
+
+#include "ipopt_adapter.h"
+#include "transcription.h"
+
+namespace libopt {
+
+using direct_internal::IpoptRun;
+using direct_internal::Transcription;
+
+std::string to_string(DirectScheme scheme) {
+  switch (scheme) {
+    case DirectScheme::kHermiteSimpson: return "hermite_simpson";
+  }
+  return "unknown";
+}
+
+bool DirectOptions::validate(std::string* why) const {
+  auto fail = [&](const std::string& m) {
+    if (why) *why = m;
+    return false;
+  };
+  if (scheme != DirectScheme::kHermiteSimpson) return fail("scheme: unknown");
+  if (nodes < 2) return fail("nodes must be at least 2 (got " + std::to_string(nodes) + ")");
+  for (size_t k = 0; k < phase_nodes.size(); ++k)
+    if (phase_nodes[k] < 2)
+      return fail("phase_nodes[" + std::to_string(k) + "] must be at least 2");
+  if (!(std::isfinite(tolerance) && tolerance > 0)) return fail("tolerance must be positive");
+  if (max_iterations < 0) return fail("max_iterations must be non-negative");
+  if (!(std::isfinite(mesh_tolerance) && mesh_tolerance > 0))
+    return fail("mesh_tolerance must be positive");
+  if (max_refinements < 0) return fail("max_refinements must be non-negative");
+  if (max_nodes < 2) return fail("max_nodes must be at least 2");
+  if (print_level < 0 || print_level > 12) return fail("print_level must be in 0..12");
+  return true;
+}
+
+std::string DirectSummary::brief_report() const {
+  std::ostringstream s;
+  s << "direct (Ipopt): " << to_string(status) << ", J = " << objective << ", " << iterations
+    << " iterations, " << refinements << " refinements, " << mesh_nodes
+    << " nodes, error estimate " << error_estimate << ", " << wall_time_s << " s";
+  return s.str();
+}
+
+std::string DirectSummary::full_report() const {
+  std::ostringstream s;
+  s << "Direct transcription (Hermite-Simpson) through Ipopt\n"
+    << "  status:               " << to_string(status) << "\n"
+    << "  message:              " << message << "\n"
+    << "  Ipopt status:         " << ipopt_status << "\n"
+    << "  objective (physical): " << objective << "\n"
+    << "  Ipopt iterations:     " << iterations << " (last mesh " << last_iterations << ")\n"
+    << "  constraint violation: " << constraint_violation << "\n"
+    << "  mesh refinements:     " << refinements << "\n"
+    << "  mesh nodes:           " << mesh_nodes << " (NLP " << variables << " variables, "
+    << constraints << " constraints)\n"
+    << "  error estimate:       " << error_estimate << (mesh_converged ? " (met)" : " (not met)")
+    << "\n"
+    << "  wall time:            " << wall_time_s << " s\n";
+  return s.str();
+}
+
+namespace {
+
+// Splits the intervals whose error exceeds the target.
+std::vector<Eigen::VectorXd> refine(const Transcription& nlp,
+                                    const std::vector<Eigen::VectorXd>& error, double target) {
+  std::vector<Eigen::VectorXd> mesh(nlp.num_phases());
+  for (int k = 0; k < nlp.num_phases(); ++k) {
+    const Eigen::VectorXd& tn = nlp.node_tau(k);
+    std::vector<double> out{tn(0)};
+    for (Eigen::Index j = 0; j + 1 < tn.size(); ++j) {
+      int pieces = 1;
+      if (error[k](j) > target) {
+        // The estimate falls like Δτ⁴ (or faster) with the interval size.
+        const double ratio = error[k](j) / target;
+        pieces = std::isfinite(ratio) ? static_cast<int>(std::ceil(std::pow(ratio, 0.25))) : 4;
+        pieces = std::min(std::max(pieces, 2), 4);
+      }
+      for (int p = 1; p <= pieces; ++p)
+        out.push_back(tn(j) + (tn(j + 1) - tn(j)) * p / pieces);
+    }
+    out.back() = 1.0;
+    mesh[k] = Eigen::Map<Eigen::VectorXd>(out.data(), static_cast<Eigen::Index>(out.size()));
+  }
+  return mesh;
+}
+
+int total_nodes(const std::vector<Eigen::VectorXd>& mesh) {
+  int n = 0;
+  for (const auto& m : mesh) n += static_cast<int>(m.size());
+  return n;
+}
+
+double violation(const Transcription& nlp, const Eigen::VectorXd& x) {
+  const int n = nlp.num_variables(), m = nlp.num_constraints();
+  Eigen::VectorXd xl(n), xu(n), gl(m), gu(m), g(m);
+  nlp.bounds(xl.data(), xu.data(), gl.data(), gu.data());
+  direct_internal::Workspace ws;
+  if (!nlp.constraints(x.data(), &ws, g.data())) return std::numeric_limits<double>::infinity();
+  double v = 0.0;
+  for (int i = 0; i < m; ++i) v = std::max({v, gl(i) - g(i), g(i) - gu(i)});
+  return v;
+}
+
+void fill_result(const OcpProblem& problem, const Transcription& nlp, const IpoptRun& run,
+                 DirectResult* result) {
+  const int N = problem.num_phases();
+  const double T = problem.time_scale(), J = problem.cost_scale();
+  const double* x = run.x.data();
+  std::vector<Eigen::MatrixXd> lambda;
+  std::vector<Eigen::VectorXd> nu;
+  nlp.costates(x, run.lambda.data(), &lambda, &nu);
+  result->phases.assign(N, {});
+  result->event_times.resize(N + 1);
+  for (int e = 0; e <= N; ++e) result->event_times(e) = T * nlp.scaled_event_time(x, e);
+  for (int k = 0; k < N; ++k) {
+    DirectPhaseTrajectory& p = result->phases[k];
+    const ScaledPhase& sp = nlp.scaled_phase(k);
+    const int n = problem.num_states(k), m = problem.num_controls(k), P = nlp.num_points(k);
+    const double ta = result->event_times(k), tb = result->event_times(k + 1);
+    p.tau.resize(P);
+    p.t.resize(P);
+    p.x.resize(n, P);
+    p.u.resize(m, P);
+    p.lambda.resize(n, P);
+    for (int i = 0; i < P; ++i) {
+      p.tau(i) = nlp.point_tau(k, i);
+      p.t(i) = ta + p.tau(i) * (tb - ta);
+      p.x.col(i) = Eigen::Map<const Eigen::VectorXd>(x + nlp.state_index(k, i), n)
+                       .cwiseProduct(sp.state_scale());
+      p.u.col(i) = Eigen::Map<const Eigen::VectorXd>(x + nlp.control_index(k, i), m);
+      p.lambda.col(i) = sp.physical_costate(lambda[k].col(i));
+    }
+    p.node_tau = nlp.node_tau(k);
+    // Angle controls: the NLP may place each point on any branch; report a
+    // continuous history.
+    const std::vector<bool>& angle = problem.phase_options(k).angle_controls;
+    for (int c = 0; c < m && c < static_cast<int>(angle.size()); ++c)
+      if (angle[c])
+        for (int i = 1; i < P; ++i) p.u(c, i) = direct_internal::unwrap_near(p.u(c, i), p.u(c, i - 1));
+  }
+  result->nu = nu;
+  result->nu_physical.resize(N + 1);
+  for (int e = 0; e <= N; ++e)
+    result->nu_physical[e] = J * nu[e].cwiseQuotient(problem.constraint_scale(e));
+  result->summary.objective = J * run.objective;
+}
+
+}  // namespace
+
+DirectResult solve_direct(const OcpProblem& problem, const std::vector<StateGuess>* guess,
+                          const DirectOptions& options) {
+  const auto start_time = std::chrono::steady_clock::now();
+  DirectResult result;
+  DirectSummary& sum = result.summary;
+  auto finish = [&](Status status, const std::string& message) {
+    sum.status = status;
+    sum.message = message;
+    result.status = status;
+    sum.wall_time_s =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - start_time).count();
+    return result;
+  };
+  std::string why;
+  if (!options.validate(&why)) return finish(Status::kInvalidInput, "invalid options: " + why);
+  why = problem.validate();
+  if (!why.empty()) return finish(Status::kInvalidInput, "invalid problem: " + why);
+  const int N = problem.num_phases();
+  if (!options.phase_nodes.empty() && static_cast<int>(options.phase_nodes.size()) != N)
+    return finish(Status::kInvalidInput,
+                  "invalid options: phase_nodes has " + std::to_string(options.phase_nodes.size()) +
+                      " entries for " + std::to_string(N) + " phases");
+
+  std::vector<Eigen::VectorXd> mesh(N);
+  for (int k = 0; k < N; ++k) {
+    const int M = options.phase_nodes.empty() ? options.nodes : options.phase_nodes[k];
+    mesh[k] = Eigen::VectorXd::LinSpaced(M, 0.0, 1.0);
+  }
+  std::unique_ptr<Transcription> nlp;
+  Eigen::VectorXd x0;
+  try {
+    nlp = std::make_unique<Transcription>(problem, mesh);
+    x0 = nlp->initial_point(guess);
+  } catch (const std::invalid_argument& e) {
+    return finish(Status::kInvalidInput, e.what());
+  }
+
+  IpoptRun run;
+  for (;;) {
+    log_if(options.log, LogLevel::kDebug,
+           "direct: solving on " + std::to_string(total_nodes(mesh)) + " nodes (" +
+               std::to_string(nlp->num_variables()) + " variables, " +
+               std::to_string(nlp->num_constraints()) + " constraints)");
+    run = direct_internal::run_ipopt(*nlp, x0, options);
+    sum.iterations += run.iterations;
+    sum.last_iterations = run.iterations;
+    sum.ipopt_status = run.ipopt_status;
+    sum.mesh_nodes = total_nodes(mesh);
+    sum.variables = nlp->num_variables();
+    sum.constraints = nlp->num_constraints();
+    if (!run.has_solution || run.x.size() != nlp->num_variables()) {
+      return finish(run.status, run.message);
+    }
+    sum.constraint_violation = violation(*nlp, run.x);
+    const std::vector<Eigen::VectorXd> error = nlp->error_estimate(run.x.data(), &sum.error_estimate);
+    sum.mesh_converged = sum.error_estimate <= options.mesh_tolerance;
+    fill_result(problem, *nlp, run, &result);
+    if (run.status != Status::kConverged) return finish(run.status, run.message);
+    if (!options.mesh_refinement || sum.mesh_converged) {
+      return finish(Status::kConverged,
+                    run.message + (options.mesh_refinement ? "; mesh error estimate met" : ""));
+    }
+    if (sum.refinements >= options.max_refinements) {
+      return finish(Status::kMeshLimit, "mesh error estimate " + std::to_string(sum.error_estimate) +
+                                            " above the target after " +
+                                            std::to_string(sum.refinements) + " refinements");
+    }
+    std::vector<Eigen::VectorXd> next = refine(*nlp, error, options.mesh_tolerance);
+    if (total_nodes(next) > options.max_nodes) {
+      return finish(Status::kMeshLimit, "refinement needs " + std::to_string(total_nodes(next)) +
+                                            " nodes, more than max_nodes = " +
+                                            std::to_string(options.max_nodes));
+    }
+    auto finer = std::make_unique<Transcription>(problem, next);
+    x0 = finer->interpolate_from(*nlp, run.x);
+    nlp = std::move(finer);
+    mesh = std::move(next);
+    ++sum.refinements;
+  }
+}
+
+MpbvpSolution to_indirect_guess(const IndirectMpbvp& indirect, const DirectResult& direct) {
+  const OcpProblem& problem = indirect.problem();
+  const int N = problem.num_phases();
+  if (static_cast<int>(direct.phases.size()) != N || direct.event_times.size() != N + 1 ||
+      static_cast<int>(direct.nu.size()) != N + 1)
+    throw std::invalid_argument("to_indirect_guess: the direct result has " +
+                                std::to_string(direct.phases.size()) + " phases, the problem " +
+                                std::to_string(N));
+  MpbvpSolution s;
+  s.phases.resize(N);
+  for (int k = 0; k < N; ++k) {
+    const DirectPhaseTrajectory& p = direct.phases[k];
+    const ScaledPhase& sp = indirect.scaled_phase(k);
+    const int n = problem.num_states(k);
+    if (p.x.rows() != n || p.lambda.rows() != n || p.x.cols() != p.tau.size() ||
+        p.lambda.cols() != p.tau.size())
+      throw std::invalid_argument("to_indirect_guess: phase " + std::to_string(k) +
+                                  " of the direct result does not fit the problem");
+    s.phases[k].tau = p.tau;
+    s.phases[k].y.resize(2 * n, p.tau.size());
+    for (Eigen::Index i = 0; i < p.tau.size(); ++i) {
+      s.phases[k].y.col(i).head(n) = p.x.col(i).cwiseQuotient(sp.state_scale());
+      s.phases[k].y.col(i).tail(n) = sp.scaled_costate(p.lambda.col(i));
+    }
+  }
+  s.parameters = Eigen::VectorXd::Zero(indirect.num_parameters());
+  for (int e = 0; e <= N; ++e) {
+    if (indirect.time_parameter(e) >= 0)
+      s.parameters(indirect.time_parameter(e)) = direct.event_times(e) / problem.time_scale();
+    const int nc = problem.event(e).num_constraints();
+    if (direct.nu[e].size() != nc)
+      throw std::invalid_argument("to_indirect_guess: event " + std::to_string(e) +
+                                  " multipliers do not fit the problem");
+    s.parameters.segment(indirect.multiplier_offset(e), nc) = direct.nu[e];
+  }
+  const std::string why = s.check_shape(indirect);
+  if (!why.empty()) throw std::invalid_argument("to_indirect_guess: " + why);
+  return s;
+}
+
+}  // namespace libopt

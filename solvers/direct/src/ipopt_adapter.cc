@@ -1,0 +1,255 @@
+#include "ipopt_adapter.h"
+
+#include <cstdarg>
+#include <cstdio>
+#include <exception>
+#include <sstream>
+#include <vector>
+
+#include <IpIpoptApplication.hpp>
+#include <IpJournalist.hpp>
+#include <IpSolveStatistics.hpp>
+#include <IpTNLP.hpp>
+
+namespace libopt::direct_internal {
+
+namespace {
+
+// Ipopt's output, line by line, to the caller's log callback.
+class LogJournal final : public Ipopt::Journal {
+ public:
+  LogJournal(LogCallback log, Ipopt::EJournalLevel level)
+      : Ipopt::Journal("libopt_log", level), log_(std::move(log)) {}
+  ~LogJournal() override { flush_partial(); }
+
+ protected:
+  void PrintImpl(Ipopt::EJournalCategory, Ipopt::EJournalLevel, const char* str) override {
+    append(str);
+  }
+  void PrintfImpl(Ipopt::EJournalCategory, Ipopt::EJournalLevel, const char* pformat,
+                  va_list ap) override {
+    va_list copy;
+    va_copy(copy, ap);
+    const int size = std::vsnprintf(nullptr, 0, pformat, copy);
+    va_end(copy);
+    if (size < 0) return;
+    std::vector<char> buf(static_cast<size_t>(size) + 1);
+    std::vsnprintf(buf.data(), buf.size(), pformat, ap);
+    append(buf.data());
+  }
+  void FlushBufferImpl() override {}
+
+ private:
+  void append(const char* s) {
+    pending_ += s;
+    size_t pos;
+    while ((pos = pending_.find('\n')) != std::string::npos) {
+      log_if(log_, LogLevel::kInfo, pending_.substr(0, pos));
+      pending_.erase(0, pos + 1);
+    }
+  }
+  void flush_partial() {
+    if (!pending_.empty()) log_if(log_, LogLevel::kInfo, pending_);
+    pending_.clear();
+  }
+  LogCallback log_;
+  std::string pending_;
+};
+
+// The TNLP view of a Transcription; holds the per-solve memory.
+class TranscriptionTnlp final : public Ipopt::TNLP {
+ public:
+  TranscriptionTnlp(const Transcription& nlp, const Eigen::VectorXd& start, IpoptRun* run)
+      : nlp_(nlp), start_(start), run_(run) {}
+
+  bool get_nlp_info(Ipopt::Index& n, Ipopt::Index& m, Ipopt::Index& nnz_jac_g,
+                    Ipopt::Index& nnz_h_lag, IndexStyleEnum& index_style) override {
+    n = nlp_.num_variables();
+    m = nlp_.num_constraints();
+    nnz_jac_g = nlp_.jacobian_nonzeros();
+    nnz_h_lag = nlp_.hessian_nonzeros();
+    index_style = C_STYLE;
+    return true;
+  }
+  bool get_bounds_info(Ipopt::Index, Ipopt::Number* x_l, Ipopt::Number* x_u, Ipopt::Index,
+                       Ipopt::Number* g_l, Ipopt::Number* g_u) override {
+    nlp_.bounds(x_l, x_u, g_l, g_u);
+    return true;
+  }
+  bool get_starting_point(Ipopt::Index n, bool init_x, Ipopt::Number* x, bool init_z,
+                          Ipopt::Number*, Ipopt::Number*, Ipopt::Index, bool init_lambda,
+                          Ipopt::Number*) override {
+    if (init_z || init_lambda) return false;
+    if (init_x) std::copy(start_.data(), start_.data() + n, x);
+    return true;
+  }
+  bool eval_f(Ipopt::Index, const Ipopt::Number* x, bool new_x, Ipopt::Number& f) override {
+    return guard([&] { return nlp_.objective(x, fresh(new_x), &f); });
+  }
+  bool eval_grad_f(Ipopt::Index, const Ipopt::Number* x, bool new_x,
+                   Ipopt::Number* grad) override {
+    return guard([&] { return nlp_.objective_gradient(x, fresh(new_x), grad); });
+  }
+  bool eval_g(Ipopt::Index, const Ipopt::Number* x, bool new_x, Ipopt::Index,
+              Ipopt::Number* g) override {
+    return guard([&] { return nlp_.constraints(x, fresh(new_x), g); });
+  }
+  bool eval_jac_g(Ipopt::Index, const Ipopt::Number* x, bool new_x, Ipopt::Index,
+                  Ipopt::Index, Ipopt::Index* rows, Ipopt::Index* cols,
+                  Ipopt::Number* values) override {
+    if (!values) {
+      nlp_.jacobian_structure(rows, cols);
+      return true;
+    }
+    return guard([&] { return nlp_.jacobian_values(x, fresh(new_x), values); });
+  }
+  bool eval_h(Ipopt::Index, const Ipopt::Number* x, bool new_x, Ipopt::Number obj_factor,
+              Ipopt::Index, const Ipopt::Number* lambda, bool, Ipopt::Index,
+              Ipopt::Index* rows, Ipopt::Index* cols, Ipopt::Number* values) override {
+    if (!values) {
+      nlp_.hessian_structure(rows, cols);
+      return true;
+    }
+    if (new_x) ws_.valid = false;
+    return guard([&] { return nlp_.hessian_values(x, obj_factor, lambda, values); });
+  }
+  void finalize_solution(Ipopt::SolverReturn, Ipopt::Index n, const Ipopt::Number* x,
+                         const Ipopt::Number*, const Ipopt::Number*, Ipopt::Index m,
+                         const Ipopt::Number*, const Ipopt::Number* lambda,
+                         Ipopt::Number obj_value, const Ipopt::IpoptData*,
+                         Ipopt::IpoptCalculatedQuantities*) override {
+    run_->has_solution = x != nullptr;
+    if (x) run_->x = Eigen::Map<const Eigen::VectorXd>(x, n);
+    if (lambda) run_->lambda = Eigen::Map<const Eigen::VectorXd>(lambda, m);
+    else run_->lambda = Eigen::VectorXd::Zero(m);
+    run_->objective = obj_value;
+  }
+
+  const std::string& exception_message() const { return exception_; }
+
+ private:
+  Workspace* fresh(bool new_x) {
+    if (new_x) ws_.valid = false;
+    return &ws_;
+  }
+  template <class F>
+  bool guard(F&& f) {
+    try {
+      return f();
+    } catch (const std::exception& e) {
+      exception_ = e.what();
+      return false;
+    }
+  }
+
+  const Transcription& nlp_;
+  const Eigen::VectorXd& start_;
+  IpoptRun* run_;
+  Workspace ws_;
+  std::string exception_;
+};
+
+struct Mapped {
+  Status status;
+  const char* name;
+  const char* message;
+};
+
+Mapped map_status(Ipopt::ApplicationReturnStatus s) {
+  using namespace Ipopt;
+  switch (s) {
+    case Solve_Succeeded: return {Status::kConverged, "solve_succeeded", "optimal solution found"};
+    case Solved_To_Acceptable_Level:
+      return {Status::kConverged, "solved_to_acceptable_level",
+              "solved to Ipopt's acceptable tolerances (not the requested ones)"};
+    case Infeasible_Problem_Detected:
+      return {Status::kInfeasible, "infeasible_problem_detected",
+              "Ipopt converged to a point of locally minimal infeasibility: the constraints "
+              "and bounds admit no point near it"};
+    case Search_Direction_Becomes_Too_Small:
+      return {Status::kStepUnderflow, "search_direction_becomes_too_small",
+              "search direction became too small before convergence"};
+    case Diverging_Iterates:
+      return {Status::kSolverFailure, "diverging_iterates",
+              "iterates diverged (unbounded problem or missing bounds?)"};
+    case User_Requested_Stop:
+      return {Status::kUserAbort, "user_requested_stop", "stopped on request"};
+    case Feasible_Point_Found:
+      return {Status::kSolverFailure, "feasible_point_found", "only a feasible point was found"};
+    case Maximum_Iterations_Exceeded:
+      return {Status::kMaxIterations, "maximum_iterations_exceeded",
+              "iteration limit reached before convergence"};
+    case Restoration_Failed:
+      return {Status::kInfeasible, "restoration_failed",
+              "the feasibility restoration failed: the constraints are (locally) infeasible "
+              "or badly scaled"};
+    case Error_In_Step_Computation:
+      return {Status::kSolverFailure, "error_in_step_computation",
+              "the linear solver could not compute a step"};
+    case Maximum_CpuTime_Exceeded:
+      return {Status::kMaxIterations, "maximum_cputime_exceeded", "CPU time limit reached"};
+    case Not_Enough_Degrees_Of_Freedom:
+      return {Status::kInvalidInput, "not_enough_degrees_of_freedom",
+              "more equality constraints than free variables"};
+    case Invalid_Problem_Definition:
+      return {Status::kInvalidInput, "invalid_problem_definition",
+              "Ipopt rejected the problem definition"};
+    case Invalid_Option:
+      return {Status::kInvalidInput, "invalid_option", "Ipopt rejected an option"};
+    case Invalid_Number_Detected:
+      return {Status::kNanDetected, "invalid_number_detected",
+              "a problem function returned NaN or Inf where Ipopt could not step back"};
+    case Unrecoverable_Exception:
+      return {Status::kSolverFailure, "unrecoverable_exception", "Ipopt raised an exception"};
+    case NonIpopt_Exception_Thrown:
+      return {Status::kEvaluationFailure, "nonipopt_exception_thrown",
+              "a problem function threw an exception"};
+    case Insufficient_Memory:
+      return {Status::kSolverFailure, "insufficient_memory", "out of memory"};
+    case Internal_Error: return {Status::kSolverFailure, "internal_error", "Ipopt internal error"};
+  }
+  return {Status::kSolverFailure, "unknown", "unknown Ipopt return code"};
+}
+
+}  // namespace
+
+IpoptRun run_ipopt(const Transcription& nlp, const Eigen::VectorXd& start,
+                   const DirectOptions& options) {
+  IpoptRun run;
+  Ipopt::SmartPtr<Ipopt::IpoptApplication> app = new Ipopt::IpoptApplication(false);
+  if (options.log && options.print_level > 0) {
+    Ipopt::SmartPtr<Ipopt::Journal> journal = new LogJournal(
+        options.log, static_cast<Ipopt::EJournalLevel>(std::min(options.print_level, 12)));
+    app->Jnlst()->AddJournal(journal);
+  }
+  Ipopt::SmartPtr<Ipopt::OptionsList> opt = app->Options();
+  opt->SetStringValue("sb", "yes");
+  opt->SetIntegerValue("print_level", 0);
+  opt->SetNumericValue("tol", options.tolerance);
+  opt->SetNumericValue("constr_viol_tol", options.tolerance);
+  opt->SetIntegerValue("max_iter", options.max_iterations);
+  opt->SetStringValue("hessian_approximation", options.exact_hessian ? "exact" : "limited-memory");
+  opt->SetStringValue("mu_strategy", "adaptive");
+  std::istringstream no_options_file;
+  Ipopt::ApplicationReturnStatus status = app->Initialize(no_options_file);
+  if (status != Ipopt::Solve_Succeeded) {
+    const Mapped m = map_status(status);
+    run.status = Status::kSolverFailure;
+    run.ipopt_status = m.name;
+    run.message = std::string("Ipopt initialisation failed: ") + m.message;
+    return run;
+  }
+  Ipopt::SmartPtr<TranscriptionTnlp> tnlp = new TranscriptionTnlp(nlp, start, &run);
+  status = app->OptimizeTNLP(Ipopt::SmartPtr<Ipopt::TNLP>(GetRawPtr(tnlp)));
+  const Mapped m = map_status(status);
+  run.status = m.status;
+  run.ipopt_status = m.name;
+  run.message = m.message;
+  if (!tnlp->exception_message().empty())
+    run.message += " (a problem function threw: " + tnlp->exception_message() + ")";
+  Ipopt::SmartPtr<Ipopt::SolveStatistics> stats = app->Statistics();
+  if (IsValid(stats)) run.iterations = stats->IterationCount();
+  return run;
+}
+
+}  // namespace libopt::direct_internal

@@ -1,0 +1,28 @@
+#pragma once
+// One Ipopt solve of a Transcription. The only file that sees Ipopt headers
+// is ipopt_adapter.cc; this interface is Ipopt-free.
+
+#include <string>
+
+#include <Eigen/Core>
+
+#include "libopt/solvers/direct.h"
+#include "libopt/status.h"
+#include "transcription.h"
+
+namespace libopt::direct_internal {
+
+struct IpoptRun {
+  Status status = Status::kSolverFailure;
+  std::string ipopt_status;  // return code name
+  std::string message;
+  int iterations = 0;
+  bool has_solution = false;  // finalize_solution was called
+  double objective = 0.0;     // scaled J̃
+  Eigen::VectorXd x, lambda;  // primal point and constraint multipliers
+};
+
+IpoptRun run_ipopt(const Transcription& nlp, const Eigen::VectorXd& start,
+                   const DirectOptions& options);
+
+}  // namespace libopt::direct_internal

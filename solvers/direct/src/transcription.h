@@ -1,0 +1,116 @@
+#pragma once
+// The Hermite–Simpson NLP of an OcpProblem (see libopt/solvers/direct.h):
+// variable/constraint layout, bounds, values, exact sparse first and second
+// derivatives. Depends on Eigen only (no Ipopt), so tests can check it
+// against finite differences. Const after construction: evaluations write
+// only to their outputs and to the caller-owned Workspace.
+
+#include <string>
+#include <utility>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "libopt/ocp.h"
+#include "libopt/phase.h"
+#include "libopt/scaling.h"
+
+namespace libopt::direct_internal {
+
+// Per-solve evaluation memory (first-order point and event evaluations).
+struct Workspace {
+  std::vector<std::vector<PhaseEvaluation>> points;  // [phase][point]
+  std::vector<EventEvaluation> events;
+  bool valid = false;  // evaluations belong to the current x
+  bool finite = true;
+};
+
+// `angle` shifted by a multiple of 2π to lie within π of `reference`.
+double unwrap_near(double angle, double reference);
+
+class Transcription {
+ public:
+  // `node_tau[k]`: increasing mesh nodes of phase k, from 0 to 1.
+  Transcription(const OcpProblem& problem, std::vector<Eigen::VectorXd> node_tau);
+
+  int num_phases() const { return static_cast<int>(phases_.size()); }
+  int num_variables() const { return nvar_; }
+  int num_constraints() const { return ncon_; }
+  int jacobian_nonzeros() const { return static_cast<int>(jac_row_.size()); }
+  int hessian_nonzeros() const { return static_cast<int>(hess_row_.size()); }
+
+  // Layout.
+  int num_nodes(int k) const { return static_cast<int>(phases_[k].tau_nodes.size()); }
+  int num_points(int k) const { return 2 * num_nodes(k) - 1; }
+  const Eigen::VectorXd& node_tau(int k) const { return phases_[k].tau_nodes; }
+  double point_tau(int k, int i) const { return phases_[k].tau_points(i); }
+  int state_index(int k, int i) const { return phases_[k].offset + i * phases_[k].nz; }
+  int control_index(int k, int i) const { return state_index(k, i) + phases_[k].n; }
+  int time_variable(int e) const { return time_var_[e]; }  // −1: fixed
+  int simpson_row(int k, int j) const { return phases_[k].defect_row + 2 * j * phases_[k].n; }
+  int hermite_row(int k, int j) const { return simpson_row(k, j) + phases_[k].n; }
+  int path_row(int k, int i) const { return phases_[k].path_row + i * phases_[k].ng; }
+  int event_row(int e) const { return event_row_[e]; }
+  double scaled_event_time(const double* x, int e) const;
+  const ScaledPhase& scaled_phase(int k) const { return phases_[k].sp; }
+  const ScaledEvent& scaled_event(int e) const { return events_[e]; }
+  std::string constraint_name(int row) const;
+
+  void bounds(double* x_l, double* x_u, double* g_l, double* g_u) const;
+
+  // Evaluations; false when a function is not finite.
+  bool evaluate_first(const double* x, Workspace* ws) const;
+  bool objective(const double* x, Workspace* ws, double* f) const;
+  bool objective_gradient(const double* x, Workspace* ws, double* grad) const;
+  bool constraints(const double* x, Workspace* ws, double* g) const;
+  void jacobian_structure(int* rows, int* cols) const;
+  bool jacobian_values(const double* x, Workspace* ws, double* values) const;
+  void hessian_structure(int* rows, int* cols) const;  // lower triangle
+  bool hessian_values(const double* x, double obj_factor, const double* lambda,
+                      double* values) const;
+
+  // Initial point: states from `guess` (physical; null → automatic), the
+  // controls from their bounds, free times from the problem.
+  Eigen::VectorXd initial_point(const std::vector<StateGuess>* guess) const;
+  // `x` of `other` (a solution on another mesh of the same problem)
+  // interpolated onto this mesh (Hermite states, quadratic controls).
+  Eigen::VectorXd interpolate_from(const Transcription& other, const Eigen::VectorXd& x) const;
+  // Error estimate per interval of phase k (see direct.h); max over all in *max.
+  std::vector<Eigen::VectorXd> error_estimate(const double* x, double* max) const;
+  // Scaled costate estimates at every point of phase k, and ν̃ per event,
+  // from the constraint multipliers.
+  void costates(const double* x, const double* lambda, std::vector<Eigen::MatrixXd>* costate,
+                std::vector<Eigen::VectorXd>* nu) const;
+
+ private:
+  struct Phase {
+    explicit Phase(ScaledPhase scaled) : sp(std::move(scaled)) {}
+    ScaledPhase sp;
+    Eigen::VectorXd tau_nodes, tau_points;
+    int n = 0, m = 0, ng = 0, nz = 0;
+    int offset = 0;               // first variable
+    int t0 = -1, t1 = -1;         // time variables of the ends (−1: fixed)
+    int defect_row = 0, path_row = 0, order_row = -1;
+    int jac_defect = 0, jac_path = 0, jac_order = 0;  // first nonzero of each group
+    std::vector<std::vector<int>> hess_point;  // per point: nonzero index per local pair
+    Eigen::VectorXd lower, upper;  // of z = (x̃, u) per point
+  };
+  // Variables of a point's local block (z then free end times).
+  std::vector<int> point_locals(int k, int i) const;
+  std::vector<int> event_locals(int e) const;
+  void phase_times(int k, const double* x, double* ta, double* tb) const;
+  void event_states(int e, const double* x, Eigen::VectorXd* xm, Eigen::VectorXd* xp) const;
+  // Interpolants of phase k's solution at τ (scaled states, controls).
+  void interpolate(int k, const double* x, double tau, Eigen::VectorXd* xs,
+                   Eigen::VectorXd* u, Eigen::VectorXd* dxs_dtau) const;
+
+  const OcpProblem* problem_;
+  std::vector<Phase> phases_;
+  std::vector<ScaledEvent> events_;
+  std::vector<int> time_var_, event_row_, jac_event_;
+  std::vector<std::vector<int>> hess_event_;
+  int nvar_ = 0, ncon_ = 0;
+  std::vector<int> jac_row_, jac_col_, hess_row_, hess_col_;
+};
+
+}  // namespace libopt::direct_internal
