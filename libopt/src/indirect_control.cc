@@ -28,6 +28,7 @@ struct NewtonResult {
   std::vector<bool> at_bound;
   int iterations = 0;
   double min_eig = 0.0;
+  bool not_finite = false;  // H could not be evaluated at the start point
 };
 
 class HamiltonianInU {
@@ -73,6 +74,7 @@ NewtonResult projected_newton(HamiltonianInU& ham, const Box& box, Eigen::Vector
   double H;
   if (!ham.eval(u, &H, &g, &h)) {
     r.u = u;
+    r.not_finite = true;
     return r;
   }
   for (int it = 0; it < options.max_iterations; ++it) {
@@ -224,6 +226,10 @@ ControlSolution IndirectMpbvp::solve_control(int phase, double t, const Eigen::V
   out.Huu = best.Huu;
   out.at_bound = best.at_bound;
   out.iterations = best.iterations;
+  if (best.not_finite) {
+    out.error = "dynamics or running cost returned NaN/Inf (in the control solve)";
+    return out;
+  }
   if (!best.converged) {
     out.error = "control solve did not converge (H_u = 0 not reached)";
     return out;

@@ -3,7 +3,9 @@
 #include <catch2/catch.hpp>
 
 #include "libopt/derivative_check.h"
+#include "libopt/indirect.h"
 #include "libopt/problems/vls/ascent.h"
+#include "libopt/problems/vls/guess.h"
 
 using namespace libopt;
 using namespace libopt::vls;
@@ -125,4 +127,27 @@ TEST_CASE("invalid configurations are rejected with the offending value named") 
   c = named_configuration("thesis");
   c.mission.liftoff_mass_kg = 30000;
   CHECK_THROWS_WITH(make_problem(c), Catch::Contains("weigh more than the lift-off mass"));
+}
+
+TEST_CASE("the generated VLS MPBVP (costates, control solve, jump and H conditions) matches finite differences") {
+  for (const std::string name : {"thesis", "vls-4stage"}) {
+    const Configuration c = named_configuration(name);
+    const OcpProblem ocp = make_problem(c);
+    IndirectMpbvp bvp(ocp);
+    std::vector<PhaseGuess> guesses;
+    for (const StateGuess& s : initial_state_guess(c, ocp, 7)) {
+      PhaseGuess g;
+      g.tau = s.tau;
+      g.x = s.x;
+      g.lambda = (Eigen::VectorXd(5) << -1.0, 0.0, -1.0, -1.0, 0.01).finished();
+      guesses.push_back(g);
+    }
+    MpbvpSolution at = bvp.make_guess(guesses);
+    for (Eigen::Index i = 0; i < at.parameters.size(); ++i)
+      if (at.parameters(i) == 0.0) at.parameters(i) = 0.1 * std::sin(1.0 + i);
+    const DerivativeCheck check = check_mpbvp_derivatives(bvp, at, 3);
+    INFO(name << ": " << check.worst);
+    CHECK(check.entries > 1000);
+    CHECK(check.max_error < 1e-6);
+  }
 }
