@@ -317,9 +317,19 @@ AscentResult solve_ascent(const Configuration& config, const SolveOptions& o) {
   result.trajectory = reached.bvp->trajectory(solution);
   result.verification = verify(config, *reached.bvp, solution, result.trajectory);
   result.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  if (result.verification.passed) {
+  const double cap = o.problem.max_dynamic_pressure_pa;
+  if (cap > 0 && result.verification.max_dynamic_pressure_pa > cap) {
+    // q <= q_max is a state constraint; the indirect path here has no
+    // junction conditions for constrained arcs, so it cannot enforce it.
+    result.status = Status::kUnverified;
+    result.message = fmt("the optimum peaks at a dynamic pressure of %.0f Pa, above the cap of %.0f Pa: ",
+                         result.verification.max_dynamic_pressure_pa, cap) +
+                     "the indirect methods cannot enforce a dynamic-pressure cap (a state path "
+                     "constraint); the direct method can";
+  } else if (result.verification.passed) {
     result.status = Status::kConverged;
-    result.message = "converged and verified";
+    result.message = cap > 0 ? fmt("converged and verified; the dynamic-pressure cap of %.0f Pa is inactive", cap)
+                             : std::string("converged and verified");
   } else {
     result.status = Status::kUnverified;
     result.message = "converged but not verified: " + result.verification.failures;
