@@ -65,6 +65,7 @@ std::string DirectSummary::full_report() const {
     << constraints << " constraints)\n"
     << "  error estimate:       " << error_estimate << (mesh_converged ? " (met)" : " (not met)")
     << "\n"
+    << "  Hessian:              " << (hessian_fallback ? "limited-memory (exact not finite)" : "as requested") << "\n"
     << "  wall time:            " << wall_time_s << " s\n";
   return s.str();
 }
@@ -166,6 +167,8 @@ DirectResult solve_direct(const OcpProblem& problem, const std::vector<StateGues
   auto finish = [&](Status status, const std::string& message) {
     sum.status = status;
     sum.message = message;
+    if (sum.hessian_fallback)
+      sum.message += " (exact Hessian not finite: limited-memory Hessian used)";
     result.status = status;
     sum.wall_time_s =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - start_time).count();
@@ -196,12 +199,25 @@ DirectResult solve_direct(const OcpProblem& problem, const std::vector<StateGues
   }
 
   IpoptRun run;
+  DirectOptions solve_options = options;
   for (;;) {
     log_if(options.log, LogLevel::kDebug,
            "direct: solving on " + std::to_string(total_nodes(mesh)) + " nodes (" +
                std::to_string(nlp->num_variables()) + " variables, " +
                std::to_string(nlp->num_constraints()) + " constraints)");
-    run = direct_internal::run_ipopt(*nlp, x0, options);
+    run = direct_internal::run_ipopt(*nlp, x0, solve_options);
+    if (run.status == Status::kNanDetected && run.hessian_failed && solve_options.exact_hessian) {
+      // The AD Hessian of a problem function is not finite where its values
+      // and first derivatives are: continue with Ipopt's quasi-Newton
+      // Hessian (reported in the summary).
+      sum.iterations += run.iterations;
+      sum.hessian_fallback = true;
+      solve_options.exact_hessian = false;
+      log_if(options.log, LogLevel::kWarning,
+             "direct: the exact Lagrangian Hessian is not finite; retrying with the "
+             "limited-memory approximation");
+      run = direct_internal::run_ipopt(*nlp, x0, solve_options);
+    }
     sum.iterations += run.iterations;
     sum.last_iterations = run.iterations;
     sum.ipopt_status = run.ipopt_status;

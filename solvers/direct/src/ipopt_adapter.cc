@@ -111,7 +111,9 @@ class TranscriptionTnlp final : public Ipopt::TNLP {
       return true;
     }
     if (new_x) ws_.valid = false;
-    return guard([&] { return nlp_.hessian_values(x, obj_factor, lambda, values); });
+    const bool ok = guard([&] { return nlp_.hessian_values(x, obj_factor, lambda, values); });
+    if (!ok && guard([&] { return nlp_.evaluate_first(x, &ws_); })) run_->hessian_failed = true;
+    return ok;
   }
   void finalize_solution(Ipopt::SolverReturn, Ipopt::Index n, const Ipopt::Number* x,
                          const Ipopt::Number*, const Ipopt::Number*, Ipopt::Index m,

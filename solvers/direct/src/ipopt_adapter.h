@@ -20,6 +20,7 @@ struct IpoptRun {
   bool has_solution = false;  // finalize_solution was called
   double objective = 0.0;     // scaled J̃
   Eigen::VectorXd x, lambda;  // primal point and constraint multipliers
+  bool hessian_failed = false;  // the Lagrangian Hessian was not finite where f, g were
 };
 
 IpoptRun run_ipopt(const Transcription& nlp, const Eigen::VectorXd& start,
