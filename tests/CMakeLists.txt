@@ -8,6 +8,7 @@ function(libopt_add_test name)
   cmake_parse_arguments(ARG "" "" "SOURCES;LIBS" ${ARGN})
   add_executable(${name} ${ARG_SOURCES})
   target_link_libraries(${name} PRIVATE libopt_catch_main Catch2::Catch2 ${ARG_LIBS})
+  target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR}/tests/common)
   target_compile_definitions(${name} PRIVATE
     LIBOPT_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
     LIBOPT_BINARY_DIR="${PROJECT_BINARY_DIR}")

@@ -18,9 +18,7 @@ namespace {
 
 MpbvpSolution orbit_guess(const IndirectMpbvp& bvp) {
   PhaseGuess g;
-  g.tau = Eigen::VectorXd::LinSpaced(21, 0.0, 1.0);
-  g.x.resize(4, 21);
-  for (int j = 0; j < 21; ++j) g.x.col(j) << 1.0 + 0.5 * g.tau(j), 2.5 * g.tau(j), 0.0, 1.0 - 0.18 * g.tau(j);
+  static_cast<StateGuess&>(g) = orbit_raising::spiral_state_guess();
   g.lambda = Eigen::Vector4d(-1.0, 0.0, -1.0, -1.0);
   return bvp.make_guess({g});
 }

@@ -41,19 +41,11 @@ Settings read_settings(driver::Config& config) {
   return s;
 }
 
-// A guess with no costate information beyond a constant: a linear spiral
-// from the initial circular orbit outwards.
+// A guess with no costate information beyond a constant: the problem's
+// linear spiral outwards.
 MpbvpSolution initial_guess(const IndirectMpbvp& bvp, const Settings& s) {
   PhaseGuess g;
-  const int M = s.guess_nodes;
-  const double r0 = s.problem.initial_radius;
-  g.tau = Eigen::VectorXd::LinSpaced(M, 0.0, 1.0);
-  g.x.resize(4, M);
-  for (int j = 0; j < M; ++j) {
-    const double f = g.tau(j);
-    g.x.col(j) << r0 * (1.0 + 0.5 * f), s.problem.final_time * f * std::sqrt(s.problem.mu / (r0 * r0 * r0)),
-        0.0, std::sqrt(s.problem.mu / r0) * (1.0 - 0.18 * f);
-  }
+  static_cast<StateGuess&>(g) = orbit_raising::spiral_state_guess(s.problem, s.guess_nodes);
   g.lambda = Eigen::Vector4d(-1.0, 0.0, -1.0, -1.0);
   return bvp.make_guess({g});
 }

@@ -35,4 +35,18 @@ OcpProblem make_problem(const Parameters& p) {
   return ocp;
 }
 
+StateGuess spiral_state_guess(const Parameters& p, int nodes) {
+  if (nodes < 2) throw std::invalid_argument("orbit_raising: a guess needs at least two nodes");
+  StateGuess g;
+  const double r0 = p.initial_radius, n0 = std::sqrt(p.mu / (r0 * r0 * r0));
+  g.tau = Eigen::VectorXd::LinSpaced(nodes, 0.0, 1.0);
+  g.x.resize(4, nodes);
+  for (int j = 0; j < nodes; ++j) {
+    const double f = g.tau(j);
+    g.x.col(j) << r0 * (1.0 + 0.5 * f), p.final_time * f * n0 * 2.5 / 3.32, 0.0,
+        std::sqrt(p.mu / r0) * (1.0 - 0.18 * f);
+  }
+  return g;
+}
+
 }  // namespace libopt::orbit_raising

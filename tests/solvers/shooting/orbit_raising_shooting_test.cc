@@ -9,25 +9,14 @@
 #include "libopt/problems/orbit_raising.h"
 #include "libopt/solvers/collocation.h"
 #include "libopt/solvers/shooting.h"
+#include "orbit_guess.h"
 
 using namespace libopt;
 
 namespace {
 
-// The same constant-costate guess as the collocation test: states on a
-// straight line from the start to a guessed final orbit, λ̃ = (−1, 0, −1, −1).
-MpbvpSolution constant_costate_guess(const IndirectMpbvp& bvp) {
-  PhaseGuess g;
-  const int M = 21;
-  g.tau = Eigen::VectorXd::LinSpaced(M, 0.0, 1.0);
-  g.x.resize(4, M);
-  for (int j = 0; j < M; ++j) {
-    const double s = g.tau(j);
-    g.x.col(j) << 1.0 + 0.5 * s, 2.5 * s, 0.0, 1.0 - 0.18 * s;
-  }
-  g.lambda = Eigen::Vector4d(-1.0, 0.0, -1.0, -1.0);
-  return bvp.make_guess({g});
-}
+// The same constant-costate cold start as the collocation test.
+MpbvpSolution constant_costate_guess(const IndirectMpbvp& bvp) { return testing::orbit_cold_guess(bvp); }
 
 double final_radius(const MpbvpSolution& s) {
   const auto& y = s.phases[0].y;

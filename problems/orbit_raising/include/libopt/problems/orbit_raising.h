@@ -84,4 +84,8 @@ void validate(const Parameters& p);
 // The problem statement (one phase, fixed times).
 OcpProblem make_problem(const Parameters& p = {});
 
+// A cold-start guess of the states: a linear spiral from the initial
+// circular orbit outwards to 1.5 times its radius (no costates).
+StateGuess spiral_state_guess(const Parameters& p = {}, int nodes = 21);
+
 }  // namespace libopt::orbit_raising
