@@ -151,3 +151,24 @@ TEST_CASE("the generated VLS MPBVP (costates, control solve, jump and H conditio
     CHECK(check.max_error < 1e-6);
   }
 }
+
+TEST_CASE("second derivatives stay finite high up, where Mach is large (stage 2)") {
+  // The point at which the direct path once saw a NaN Hessian: scaled
+  // x ≈ (6.458, 0.0243, 2.822, 4.274, 1.578), β ≈ 0.174.
+  const Configuration c = named_configuration("thesis");
+  const OcpProblem ocp = make_problem(c);
+  const Eigen::VectorXd x = state(6.458e6, 0.0243, 2822.0, 4274.0, 15780.0);
+  PhaseWeights w;
+  w.running_cost = 1.0;
+  w.dynamics = Eigen::VectorXd::Constant(5, 0.5);
+  PhaseEvaluation e;
+  ocp.phase(1).evaluate(100.0, x, Eigen::VectorXd::Constant(1, 0.174), Eigen::VectorXd(),
+                        DerivativeOrder::kSecond, PhaseVariables::kAll, &w, &e);
+  CHECK(e.finite);
+  CHECK(e.hessian.allFinite());
+  const DerivativeCheck check = check_phase_derivatives(ocp.phase(1), 100.0, x,
+                                                        Eigen::VectorXd::Constant(1, 0.174),
+                                                        Eigen::VectorXd(), w, 1e-7);
+  INFO(check.worst);
+  CHECK(check.max_error < 1e-5);
+}

@@ -19,9 +19,17 @@ extern const std::array<double, kTablePoints> kTableCA1, kTableCA2, kTableCN1, k
 
 namespace internal {
 
+// s(z) = 1/(e^z + 1), in the form that cannot overflow: for z > 0 as
+// e^−z/(1 + e^−z). Both forms are the same function, so the branch on the
+// value leaves every derivative intact (e^z overflowing for large z made
+// the second derivatives inf/inf = NaN high up, where Mach is large).
 template <class T>
-T fermi(const T& z) {  // s(z) = 1 / (e^z + 1)
+T fermi(const T& z) {
   using std::exp;
+  if (value_of(z) > 0.0) {
+    const T e = exp(-z);
+    return e / (1.0 + e);
+  }
   return 1.0 / (exp(z) + 1.0);
 }
 
