@@ -2,7 +2,7 @@
 // through the public API — state the problem once, generate the indirect
 // MPBVP, solve it with a chosen back-end, report.
 //
-//   orbit_raising [--method collocation|shooting] [--threads N] [--config FILE] [--output DIR]
+//   orbit_raising [--method collocation|shooting|direct] [--threads N] [--config FILE] [--output DIR]
 #include <chrono>
 #include <cmath>
 
@@ -12,6 +12,7 @@
 #include "libopt/indirect.h"
 #include "libopt/problems/orbit_raising.h"
 #include "libopt/solvers/collocation.h"
+#include "libopt/solvers/direct.h"
 #include "libopt/solvers/shooting.h"
 
 using namespace libopt;
@@ -59,7 +60,7 @@ int main(int argc, char** argv) {
   std::string method = "collocation";
   int threads = 1;
   app.add_option("--method", method, "solver back-end")
-      ->check(CLI::IsMember({"collocation", "shooting"}));
+      ->check(CLI::IsMember({"collocation", "shooting", "direct"}));
   app.add_option("--threads", threads, "threads for multiple shooting (0: all cores)")
       ->check(CLI::Range(0, 256));
   return driver::run_driver(app, argc, argv, [&]() -> int {
@@ -74,7 +75,29 @@ int main(int argc, char** argv) {
     int iterations;
     double boundary_residual;
     MpbvpSolution solution;
-    if (method == "shooting") {
+    OcpTrajectory trajectory;
+    if (method == "direct") {
+      // The same statement transcribed for Ipopt; its costate estimates are
+      // reported where the indirect methods report the exact costates.
+      const std::vector<StateGuess> guess = {
+          orbit_raising::spiral_state_guess(settings.problem, settings.guess_nodes)};
+      const DirectResult r = solve_direct(bvp.problem(), &guess, DirectOptions());
+      status = r.status;
+      message = r.summary.message;
+      report = r.summary.brief_report();
+      iterations = r.summary.iterations;
+      boundary_residual = r.summary.constraint_violation;
+      trajectory.event_times = r.event_times;
+      for (const DirectPhaseTrajectory& p : r.phases) {
+        PhaseTrajectory pt;
+        pt.t = p.t;
+        pt.x = p.x;
+        pt.u = p.u;
+        pt.lambda = p.lambda;
+        pt.H = Eigen::VectorXd::Constant(p.t.size(), NAN);
+        trajectory.phases.push_back(pt);
+      }
+    } else if (method == "shooting") {
       ShootingOptions options;
       options.segments_per_phase = settings.segments;
       options.threads = threads;
@@ -96,7 +119,7 @@ int main(int argc, char** argv) {
       boundary_residual = r.summary.boundary_residual;
       solution = r.solution;
     }
-    const OcpTrajectory trajectory = bvp.trajectory(solution);
+    if (method != "direct") trajectory = bvp.trajectory(solution);
     const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 
     const bool solved = status == Status::kConverged && trajectory.ok;

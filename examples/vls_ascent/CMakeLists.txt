@@ -7,6 +7,6 @@ add_library(vls_ascent_lib STATIC
   src/report.cc)
 target_include_directories(vls_ascent_lib PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_link_libraries(vls_ascent_lib PUBLIC libopt::vls libopt::collocation libopt::shooting
-  libopt::continuation libopt::simulation libopt_driver)
+  libopt::continuation libopt::direct libopt::simulation libopt_driver)
 add_executable(vls_ascent main.cc)
 target_link_libraries(vls_ascent PRIVATE vls_ascent_lib)

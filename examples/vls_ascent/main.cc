@@ -1,7 +1,7 @@
 // vls_ascent: optimal ascent of the VLS launcher to a circular orbit.
 //
 //   vls_ascent [--config-name thesis|nominal-3stage|vls-4stage] [--config FILE]
-//              [--method collocation|shooting] [--threads N] [--output DIR]
+//              [--method collocation|shooting|direct|direct+indirect] [--threads N] [--output DIR]
 //              [--no-plots] [--quiet]
 #include "ascent_solver.h"
 #include "driver/cli.h"
@@ -17,7 +17,7 @@ int main(int argc, char** argv) {
   app.add_option("--config-name", config_name, "vehicle configuration")
       ->check(CLI::IsMember(libopt::vls::configuration_names()));
   app.add_option("--method", method, "solver back-end (default: collocation)")
-      ->check(CLI::IsMember({"collocation", "shooting"}));
+      ->check(CLI::IsMember({"collocation", "shooting", "direct", "direct+indirect"}));
   app.add_option("--threads", threads, "threads for multiple shooting (0: all cores)")
       ->check(CLI::Range(0, 256));
   return driver::run_driver(app, argc, argv, [&]() -> int {

@@ -9,6 +9,7 @@
 #include "libopt/problems/vls/guess.h"
 #include "libopt/solvers/collocation.h"
 #include "libopt/solvers/continuation.h"
+#include "libopt/solvers/direct.h"
 #include "libopt/solvers/shooting.h"
 #include "resimulation.h"
 
@@ -198,13 +199,107 @@ void closest_reachable_state(const Configuration& c, const SolveOptions& o, Reac
   reach.miss_v_mps = last.x(3, j) - std::sqrt(c.environment.mu / c.mission.target_radius_m);
 }
 
+// A direct solution as a trajectory for the checks shared with the
+// indirect path (re-simulation of its control, dynamic pressure).
+OcpTrajectory as_trajectory(const DirectResult& d) {
+  OcpTrajectory tr;
+  tr.event_times = d.event_times;
+  tr.multipliers = d.nu;
+  tr.max_abs_hamiltonian = NAN;  // no Hamiltonian: the direct path has estimates only
+  tr.min_hamiltonian_curvature = NAN;
+  for (const DirectPhaseTrajectory& p : d.phases) {
+    PhaseTrajectory pt;
+    pt.t = p.t;
+    pt.x = p.x;
+    pt.lambda = p.lambda;
+    pt.u = p.u;
+    pt.H = Eigen::VectorXd::Constant(p.t.size(), NAN);
+    pt.Huu_min = Eigen::VectorXd::Constant(p.t.size(), NAN);
+    tr.phases.push_back(pt);
+  }
+  return tr;
+}
+
+DirectResult solve_direct_ascent(const Configuration& c, const SolveOptions& o, const OcpProblem& ocp) {
+  const std::vector<StateGuess> guess = vls::initial_state_guess(c, ocp, o.guess_nodes);
+  DirectOptions d;
+  d.nodes = 21;
+  const DirectResult r = solve_direct(ocp, &guess, d);
+  say(o, "direct transcription: " + r.summary.brief_report());
+  return r;
+}
+
+// --method direct: Ipopt alone, verified by re-simulation.
+// --method direct+indirect: Ipopt, then collocation from its costate
+// estimates to the exact indirect solution, verified as the indirect path.
+AscentResult solve_with_direct(const Configuration& c, const SolveOptions& o,
+                               std::chrono::steady_clock::time_point start) {
+  AscentResult result;
+  result.config = c;
+  result.reachability.budget = vls::delta_v_budget(c);
+  result.reachability.propellant_available_kg = c.stages.back().propellant_kg;
+  auto bvp = std::make_shared<IndirectMpbvp>(vls::make_problem(c, o.problem));
+  const DirectResult d = solve_direct_ascent(c, o, bvp->problem());
+  result.iterations = d.summary.iterations;
+  auto elapsed = [&]() {
+    return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  };
+  if (d.status != Status::kConverged) {
+    result.status = d.status;
+    result.message = "direct transcription: " + d.summary.message;
+    result.strategy = "direct transcription (Ipopt)";
+    result.wall_time_s = elapsed();
+    return result;
+  }
+  if (o.method == "direct") {
+    result.strategy = "direct transcription (Ipopt, Hermite-Simpson)";
+    result.trajectory = as_trajectory(d);
+    Verification& v = result.verification;
+    const ResimulationError re = resimulate(c, bvp->problem(), result.trajectory);
+    v.boundary_residual_max = d.summary.constraint_violation;
+    v.hamiltonian_max_abs = NAN;
+    v.min_hamiltonian_curvature = NAN;
+    v.resimulation_error_r_m = re.r_m;
+    v.resimulation_error_u_mps = re.u_mps;
+    v.resimulation_error_v_mps = re.v_mps;
+    v.last_stage_propellant_used_kg = last_stage_propellant_used(result.trajectory);
+    v.last_stage_propellant_kg = c.stages.back().propellant_kg;
+    v.max_dynamic_pressure_pa = max_dynamic_pressure(c, result.trajectory);
+    v.passed = re.ok && std::abs(re.r_m) <= 100.0 && std::abs(re.u_mps) <= 0.1 && std::abs(re.v_mps) <= 0.1 &&
+               v.last_stage_propellant_used_kg <= v.last_stage_propellant_kg;
+    v.failures = v.passed ? "" : fmt("re-simulated arrival misses by (%.1f m, %.3f m/s, %.3f m/s)", re.r_m, re.u_mps, re.v_mps);
+    result.status = v.passed ? Status::kConverged : Status::kUnverified;
+    result.message = v.passed ? "converged (direct) and verified by re-simulation" : "not verified: " + v.failures;
+    result.wall_time_s = elapsed();
+    return result;
+  }
+  result.strategy = "direct transcription (Ipopt), then collocation from its costate estimates";
+  const CorrectorResult r = collocate(*bvp, to_indirect_guess(*bvp, d), o.residual_tolerance);
+  say(o, "collocation from the direct solution: " + to_string(r.status));
+  result.iterations += r.iterations;
+  result.solution = r.solution;
+  if (r.status != Status::kConverged) {
+    result.status = r.status;
+    result.message = "collocation from the direct solution: " + r.message;
+    result.wall_time_s = elapsed();
+    return result;
+  }
+  result.trajectory = bvp->trajectory(r.solution);
+  result.verification = verify(c, *bvp, r.solution, result.trajectory);
+  result.status = result.verification.passed ? Status::kConverged : Status::kUnverified;
+  result.message = result.verification.passed ? "converged and verified" : "not verified: " + result.verification.failures;
+  result.wall_time_s = elapsed();
+  return result;
+}
+
 }  // namespace
 
 AscentResult solve_ascent(const Configuration& config, const SolveOptions& o) {
   const auto start = std::chrono::steady_clock::now();
+  vls::validate(config);
+  if (o.method == "direct" || o.method == "direct+indirect") return solve_with_direct(config, o, start);
   AscentResult result;
   result.config = config;
-  vls::validate(config);
   Reachability& reach = result.reachability;
   reach.budget = vls::delta_v_budget(config);
   reach.propellant_available_kg = config.stages.back().propellant_kg;

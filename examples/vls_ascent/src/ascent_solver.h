@@ -25,7 +25,7 @@
 namespace vls_ascent {
 
 struct SolveOptions {
-  std::string method = "collocation";   // "collocation" | "shooting"
+  std::string method = "collocation";   // "collocation" | "shooting" | "direct" | "direct+indirect"
   double residual_tolerance = 1e-7;     // collocation defect
   int guess_nodes = 11;                 // per phase
   int shooting_segments = 8;            // per phase

@@ -14,7 +14,7 @@ Settings read_settings(driver::Config& file, const std::string& cli_config_name,
   s.config = vls::named_configuration(s.config_name);
   vls::Configuration& c = s.config;
 
-  file.read("solver.method", s.solve.method, {"collocation", "shooting"});
+  file.read("solver.method", s.solve.method, {"collocation", "shooting", "direct", "direct+indirect"});
   file.read("solver.residual_tolerance", s.solve.residual_tolerance, 1e-12, 1e-3);
   file.read("solver.guess_nodes", s.solve.guess_nodes, 3, 1000);
   file.read("solver.segments", s.solve.shooting_segments, 1, 1000);

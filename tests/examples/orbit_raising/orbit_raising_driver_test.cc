@@ -45,6 +45,17 @@ TEST_CASE("orbit_raising --method shooting reaches the same radius") {
   fs::remove_all(out);
 }
 
+TEST_CASE("orbit_raising --method direct reaches the same radius after refinement") {
+  const fs::path out = scratch("direct");
+  REQUIRE(run_program(std::string(ORBIT_RAISING_EXE) + " --method direct --no-plots --output " + out.string()) == 0);
+  std::ifstream in(out / "summary.json");
+  const nlohmann::json s = nlohmann::json::parse(in);
+  CHECK(s.at("status") == "converged");
+  CHECK(s.at("method") == "direct");
+  CHECK(s.at("r_final").get<double>() == Approx(1.5252777).epsilon(1e-6));
+  fs::remove_all(out);
+}
+
 TEST_CASE("orbit_raising rejects bad input with exit code 2 and writes nothing") {
   const fs::path out = scratch("bad");
   const fs::path config = fs::temp_directory_path() / "libopt_orbit_bad.toml";

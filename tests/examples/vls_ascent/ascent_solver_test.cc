@@ -56,6 +56,20 @@ TEST_CASE("thesis configuration from a cold start: collocation and shooting agre
   require_verified(b);
   CHECK(final_mass(b) == Approx(final_mass(a)).epsilon(1e-6));
   CHECK(final_time(b) == Approx(final_time(a)).epsilon(1e-6));
+
+  // The direct path (Ipopt) on the same statement, verified by re-simulation,
+  // agrees with the indirect optimum to 1e-5; its handoff converges the
+  // exact indirect solution.
+  SolveOptions direct;
+  direct.method = "direct";
+  const AscentResult d = vls_ascent::solve_ascent(c, direct);
+  INFO(d.message);
+  REQUIRE(d.status == Status::kConverged);
+  CHECK(final_mass(d) == Approx(final_mass(a)).epsilon(1e-5));
+  direct.method = "direct+indirect";
+  const AscentResult h = vls_ascent::solve_ascent(c, direct);
+  require_verified(h);
+  CHECK(final_mass(h) == Approx(final_mass(a)).epsilon(1e-7));
 }
 
 TEST_CASE("vls-4stage with its coast: maximum final mass, verified") {
