@@ -65,7 +65,7 @@ std::string DirectSummary::full_report() const {
     << constraints << " constraints)\n"
     << "  error estimate:       " << error_estimate << (mesh_converged ? " (met)" : " (not met)")
     << "\n"
-    << "  Hessian:              " << (hessian_fallback ? "limited-memory (exact not finite)" : "as requested") << "\n"
+    << "  Hessian:              " << (hessian_fallback ? "limited-memory (" + hessian_fallback_reason + ")" : std::string("as requested")) << "\n"
     << "  wall time:            " << wall_time_s << " s\n";
   return s.str();
 }
@@ -168,7 +168,7 @@ DirectResult solve_direct(const OcpProblem& problem, const std::vector<StateGues
     sum.status = status;
     sum.message = message;
     if (sum.hessian_fallback)
-      sum.message += " (exact Hessian not finite: limited-memory Hessian used)";
+      sum.message += " (" + sum.hessian_fallback_reason + ": limited-memory Hessian used)";
     result.status = status;
     sum.wall_time_s =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - start_time).count();
@@ -206,16 +206,22 @@ DirectResult solve_direct(const OcpProblem& problem, const std::vector<StateGues
                std::to_string(nlp->num_variables()) + " variables, " +
                std::to_string(nlp->num_constraints()) + " constraints)");
     run = direct_internal::run_ipopt(*nlp, x0, solve_options);
-    if (run.status == Status::kNanDetected && run.hessian_failed && solve_options.exact_hessian) {
-      // The AD Hessian of a problem function is not finite where its values
-      // and first derivatives are: continue with Ipopt's quasi-Newton
-      // Hessian (reported in the summary).
+    const bool hessian_nan = run.status == Status::kNanDetected && run.hessian_failed;
+    // (Not after the iteration limit: that is the caller's budget.)
+    const bool failed = run.status == Status::kInfeasible || run.status == Status::kSolverFailure;
+    if (solve_options.exact_hessian && (hessian_nan || (failed && sum.refinements == 0))) {
+      // Either the AD Hessian of a problem function is not finite where its
+      // values and first derivatives are, or Newton with the exact Hessian
+      // lost its way from a poor first guess (Ipopt can then end in a
+      // failed restoration): continue with Ipopt's quasi-Newton Hessian,
+      // which is more forgiving far from the optimum (reported).
       sum.iterations += run.iterations;
       sum.hessian_fallback = true;
+      sum.hessian_fallback_reason = hessian_nan ? "exact Hessian not finite"
+                                                : "exact-Hessian solve ended " + to_string(run.status);
       solve_options.exact_hessian = false;
       log_if(options.log, LogLevel::kWarning,
-             "direct: the exact Lagrangian Hessian is not finite; retrying with the "
-             "limited-memory approximation");
+             "direct: " + sum.hessian_fallback_reason + "; retrying with the limited-memory approximation");
       run = direct_internal::run_ipopt(*nlp, x0, solve_options);
     }
     sum.iterations += run.iterations;

@@ -48,6 +48,12 @@ TEST_CASE("VLS thesis ascent by direct transcription, handoff, and the dynamic-p
   const OcpProblem ocp = vls::make_problem(c, {});
   const std::vector<StateGuess> guess = vls::initial_state_guess(c, ocp, 21);
   DirectOptions options;
+  // From this 21-node cold guess Ipopt with the exact Hessian wanders for
+  // ~1400 iterations into a failed restoration before the automatic
+  // quasi-Newton retry converges; start quasi-Newton here to keep the test
+  // fast (the exact Hessian is checked against finite differences in
+  // transcription_test and converges from vls_ascent's guess).
+  options.exact_hessian = false;
   const DirectResult direct = solve_direct(ocp, &guess, options);
   INFO(direct.summary.full_report());
   REQUIRE(direct.status == Status::kConverged);

@@ -78,7 +78,8 @@ struct DirectSummary {
   int variables = 0, constraints = 0;  // of the final NLP
   double error_estimate = 0.0;     // max over intervals, final mesh
   bool mesh_converged = false;     // error_estimate ≤ mesh_tolerance
-  bool hessian_fallback = false;   // exact Hessian not finite: quasi-Newton used
+  bool hessian_fallback = false;   // the exact-Hessian solve failed: quasi-Newton used
+  std::string hessian_fallback_reason;
   double wall_time_s = 0.0;
   std::string brief_report() const;
   std::string full_report() const;
