@@ -8,6 +8,7 @@
 #include "libopt/problems/lqr/rendezvous.h"
 #include "libopt/problems/orbit_raising.h"
 #include "libopt/solvers/collocation.h"
+#include "libopt/solvers/direct.h"
 #include "libopt/solvers/shooting.h"
 
 namespace bench {
@@ -38,6 +39,13 @@ double final_state(const MpbvpSolution& s, const IndirectMpbvp& bvp, int i) {
 Case orbit(const std::string& method, int threads, int segments) {
   return {"orbit_transfer", method, threads, [=]() {
             IndirectMpbvp bvp(orbit_raising::make_problem());
+            if (method == "direct") {
+              const std::vector<StateGuess> guess = {orbit_raising::spiral_state_guess()};
+              const DirectResult r = solve_direct(bvp.problem(), &guess, DirectOptions());
+              const auto& x = r.phases.back().x;
+              return Outcome{r.status == Status::kConverged, r.summary.iterations, x(0, x.cols() - 1),
+                             r.summary.constraint_violation};
+            }
             if (method == "collocation") {
               CollocationOptions o;
               o.residual_tolerance = 1e-8;
@@ -97,10 +105,13 @@ Case finite_horizon_lq() {
 std::vector<Case> all_cases(const std::vector<int>& threads, bool quick) {
   std::vector<Case> cases;
   cases.push_back(orbit("collocation", 1, 0));
+  cases.push_back(orbit("direct", 1, 0));
   for (int t : threads) cases.push_back(orbit("shooting", t, quick ? 4 : 16));
   if (!quick) {
     cases.push_back(finite_horizon_lq());
     cases.push_back(vls("collocation", 1));
+    cases.push_back(vls("direct", 1));
+    cases.push_back(vls("direct+indirect", 1));
     for (int t : threads) cases.push_back(vls("shooting", t));
   }
   return cases;
