@@ -1,0 +1,100 @@
+// Micro-benchmarks of the hot paths (Google Benchmark). Run:
+//   build/benchmarks/micro/libopt_micro_bench [--benchmark_repetitions=5]
+#include <benchmark/benchmark.h>
+
+#include "libopt/indirect.h"
+#include "libopt/problems/orbit_raising.h"
+#include "libopt/problems/vls/ascent.h"
+
+namespace {
+
+using namespace libopt;
+
+struct VlsPoint {
+  OcpProblem ocp = vls::make_problem(vls::named_configuration("thesis"));
+  Eigen::VectorXd x = (Eigen::VectorXd(5) << 6.40e6, 0.01, 450.0, 900.0, 3.5e4).finished();
+  Eigen::VectorXd u = Eigen::VectorXd::Constant(1, 1.2);
+  PhaseWeights w{1.0, (Eigen::VectorXd(5) << -2e-3, 0.0, -0.9, -1.3, 2e-4).finished(), {}};
+};
+
+void VlsDynamicsValue(benchmark::State& state) {
+  VlsPoint p;
+  PhaseEvaluation e;
+  for (auto _ : state) {
+    p.ocp.phase(0).evaluate(30.0, p.x, p.u, Eigen::VectorXd(), DerivativeOrder::kValue,
+                            PhaseVariables::kAll, nullptr, &e);
+    benchmark::DoNotOptimize(e.f.data());
+  }
+}
+BENCHMARK(VlsDynamicsValue);
+
+void VlsJacobianBlock(benchmark::State& state) {
+  VlsPoint p;
+  PhaseEvaluation e;
+  for (auto _ : state) {
+    p.ocp.phase(0).evaluate(30.0, p.x, p.u, Eigen::VectorXd(), DerivativeOrder::kFirst,
+                            PhaseVariables::kAll, nullptr, &e);
+    benchmark::DoNotOptimize(e.df.data());
+  }
+}
+BENCHMARK(VlsJacobianBlock);
+
+void VlsHessianBlock(benchmark::State& state) {
+  VlsPoint p;
+  PhaseEvaluation e;
+  for (auto _ : state) {
+    p.ocp.phase(0).evaluate(30.0, p.x, p.u, Eigen::VectorXd(), DerivativeOrder::kSecond,
+                            PhaseVariables::kAll, &p.w, &e);
+    benchmark::DoNotOptimize(e.hessian.data());
+  }
+}
+BENCHMARK(VlsHessianBlock);
+
+void VlsControlSolve(benchmark::State& state) {
+  VlsPoint p;
+  IndirectMpbvp bvp(p.ocp);
+  const Eigen::VectorXd xs = p.x.cwiseQuotient(p.ocp.state_scale(0));
+  const Eigen::VectorXd l = (Eigen::VectorXd(5) << -1.0, 0.0, -1.0, -1.0, 0.0).finished();
+  for (auto _ : state) {
+    const ControlSolution c = bvp.solve_control(0, 0.3, xs, l);
+    benchmark::DoNotOptimize(c.u.data());
+  }
+}
+BENCHMARK(VlsControlSolve);
+
+void VlsMpbvpRhsWithJacobians(benchmark::State& state) {
+  VlsPoint p;
+  IndirectMpbvp bvp(p.ocp);
+  Eigen::VectorXd y(10);
+  y << p.x.cwiseQuotient(p.ocp.state_scale(0)), -1.0, 0.0, -1.0, -1.0, 0.0;
+  Eigen::VectorXd P = Eigen::VectorXd::Zero(bvp.num_parameters());
+  P(0) = 0.63;
+  P(1) = 1.25;
+  P(2) = 3.2;
+  Eigen::VectorXd F;
+  Eigen::MatrixXd J, Jp;
+  std::string error;
+  for (auto _ : state) {
+    bvp.rhs(0, 0.5, y, P, F, &J, &Jp, &error);
+    benchmark::DoNotOptimize(J.data());
+  }
+}
+BENCHMARK(VlsMpbvpRhsWithJacobians);
+
+void OrbitMpbvpRhsWithJacobians(benchmark::State& state) {
+  IndirectMpbvp bvp(orbit_raising::make_problem());
+  const Eigen::VectorXd y = (Eigen::VectorXd(8) << 1.2, 0.5, 0.1, 0.9, -1.0, 0.0, -0.6, -1.3).finished();
+  const Eigen::VectorXd P = Eigen::VectorXd::Zero(bvp.num_parameters());
+  Eigen::VectorXd F;
+  Eigen::MatrixXd J, Jp;
+  std::string error;
+  for (auto _ : state) {
+    bvp.rhs(0, 0.5, y, P, F, &J, &Jp, &error);
+    benchmark::DoNotOptimize(J.data());
+  }
+}
+BENCHMARK(OrbitMpbvpRhsWithJacobians);
+
+}  // namespace
+
+BENCHMARK_MAIN();
