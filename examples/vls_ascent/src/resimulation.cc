@@ -86,7 +86,6 @@ ResimulationError resimulate(const vls::Configuration& c, const OcpProblem& prob
 }
 
 double max_dynamic_pressure(const vls::Configuration& c, const OcpTrajectory& tr) {
-  const vls::PhaseLayout layout = vls::phase_layout(c);
   vls::AscentPhase phase;
   phase.env = c.environment;
   double q = 0.0;
@@ -97,7 +96,6 @@ double max_dynamic_pressure(const vls::Configuration& c, const OcpTrajectory& tr
       q = std::max(q, phase.dynamic_pressure(x));
     }
   }
-  (void)layout;
   return q;
 }
 

@@ -5,6 +5,7 @@
 
 #include "libopt/indirect.h"
 #include "libopt/solvers/collocation.h"
+#include "orbit_guess.h"
 
 using namespace libopt;
 
@@ -104,7 +105,7 @@ TEST_CASE("invalid collocation options and guesses give invalid_input with the r
   CHECK_THAT(r.summary.message, Catch::Contains("parameters"));
 }
 
-TEST_CASE("the mesh limit is reported with the residual reached") {
+TEST_CASE("a solution the first mesh already resolves converges within a small mesh limit") {
   IndirectMpbvp bvp(problem<Integrator>({1.0}));
   CollocationOptions options;
   options.residual_tolerance = 1e-12;
@@ -112,4 +113,16 @@ TEST_CASE("the mesh limit is reported with the residual reached") {
   const CollocationResult r = solve_collocation(bvp, guess(bvp, 0.3), options);
   // The exact solution is linear, so the defect is zero at once: converged.
   CHECK(r.summary.status == Status::kConverged);
+}
+
+TEST_CASE("the mesh limit is reported with the residual reached") {
+  // The orbit transfer needs hundreds of points for a 1e-8 defect.
+  IndirectMpbvp bvp(orbit_raising::make_problem());
+  CollocationOptions options;
+  options.residual_tolerance = 1e-8;
+  options.max_mesh_points = 40;
+  const CollocationResult r = solve_collocation(bvp, testing::orbit_cold_guess(bvp), options);
+  CHECK(r.summary.status == Status::kMeshLimit);
+  CHECK_THAT(r.summary.message, Catch::Contains("more than max_mesh_points = 40"));
+  CHECK(r.summary.max_residual > 1e-8);
 }
