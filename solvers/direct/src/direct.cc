@@ -59,6 +59,8 @@ std::string DirectSummary::full_report() const {
     << "  Ipopt status:         " << ipopt_status << "\n"
     << "  objective (physical): " << objective << "\n"
     << "  Ipopt iterations:     " << iterations << " (last mesh " << last_iterations << ")\n"
+    << "  evaluations:          " << constraint_evaluations << " g, " << jacobian_evaluations
+    << " Jacobian, " << hessian_evaluations << " Hessian\n"
     << "  constraint violation: " << constraint_violation << "\n"
     << "  mesh refinements:     " << refinements << "\n"
     << "  mesh nodes:           " << mesh_nodes << " (NLP " << variables << " variables, "
@@ -157,6 +159,12 @@ void fill_result(const OcpProblem& problem, const Transcription& nlp, const Ipop
   result->summary.objective = J * run.objective;
 }
 
+void count_evaluations(const IpoptRun& run, DirectSummary* sum) {
+  sum->constraint_evaluations += run.constraint_evaluations;
+  sum->jacobian_evaluations += run.jacobian_evaluations;
+  sum->hessian_evaluations += run.hessian_evaluations;
+}
+
 }  // namespace
 
 DirectResult solve_direct(const OcpProblem& problem, const std::vector<StateGuess>* guess,
@@ -206,6 +214,7 @@ DirectResult solve_direct(const OcpProblem& problem, const std::vector<StateGues
                std::to_string(nlp->num_variables()) + " variables, " +
                std::to_string(nlp->num_constraints()) + " constraints)");
     run = direct_internal::run_ipopt(*nlp, x0, solve_options);
+    count_evaluations(run, &sum);
     const bool hessian_nan = run.status == Status::kNanDetected && run.hessian_failed;
     // (Not after the iteration limit: that is the caller's budget.)
     const bool failed = run.status == Status::kInfeasible || run.status == Status::kSolverFailure;
@@ -223,6 +232,7 @@ DirectResult solve_direct(const OcpProblem& problem, const std::vector<StateGues
       log_if(options.log, LogLevel::kWarning,
              "direct: " + sum.hessian_fallback_reason + "; retrying with the limited-memory approximation");
       run = direct_internal::run_ipopt(*nlp, x0, solve_options);
+      count_evaluations(run, &sum);
     }
     sum.iterations += run.iterations;
     sum.last_iterations = run.iterations;

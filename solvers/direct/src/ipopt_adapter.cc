@@ -250,7 +250,14 @@ IpoptRun run_ipopt(const Transcription& nlp, const Eigen::VectorXd& start,
   if (!tnlp->exception_message().empty())
     run.message += " (a problem function threw: " + tnlp->exception_message() + ")";
   Ipopt::SmartPtr<Ipopt::SolveStatistics> stats = app->Statistics();
-  if (IsValid(stats)) run.iterations = stats->IterationCount();
+  if (IsValid(stats)) {
+    run.iterations = stats->IterationCount();
+    Ipopt::Index obj = 0, con = 0, grad = 0, jac = 0, hess = 0;
+    stats->NumberOfEvaluations(obj, con, grad, jac, hess);
+    run.constraint_evaluations = con;
+    run.jacobian_evaluations = jac;
+    run.hessian_evaluations = hess;
+  }
   return run;
 }
 

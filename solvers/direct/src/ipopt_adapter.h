@@ -17,6 +17,7 @@ struct IpoptRun {
   std::string ipopt_status;  // return code name
   std::string message;
   int iterations = 0;
+  int constraint_evaluations = 0, jacobian_evaluations = 0, hessian_evaluations = 0;
   bool has_solution = false;  // finalize_solution was called
   double objective = 0.0;     // scaled J̃
   Eigen::VectorXd x, lambda;  // primal point and constraint multipliers

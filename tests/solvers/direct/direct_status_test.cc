@@ -91,6 +91,11 @@ TEST_CASE("direct: the iteration limit gives kMaxIterations") {
   CHECK(r.status == Status::kMaxIterations);
   CHECK(r.summary.iterations == 2);
   CHECK(r.summary.ipopt_status == "maximum_iterations_exceeded");
+  // Two iterations evaluate g and its Jacobian at the start and at each of
+  // the (at least two) trial points; the Hessian once per iteration.
+  CHECK(r.summary.constraint_evaluations >= 3);
+  CHECK(r.summary.jacobian_evaluations >= 3);
+  CHECK(r.summary.hessian_evaluations >= 2);
 }
 
 TEST_CASE("direct: NaN from the dynamics gives kNanDetected") {

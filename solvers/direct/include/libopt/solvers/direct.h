@@ -71,6 +71,9 @@ struct DirectSummary {
   std::string ipopt_status;        // Ipopt's return code name of the last solve
   int iterations = 0;              // Ipopt iterations over all meshes
   int last_iterations = 0;         // of the last mesh
+  // Ipopt's evaluation counts over all meshes and retries: constraint
+  // functions g, their Jacobian, and the Lagrangian Hessian.
+  int constraint_evaluations = 0, jacobian_evaluations = 0, hessian_evaluations = 0;
   double objective = 0.0;          // J, physical
   double constraint_violation = 0.0;  // max |c| of the scaled NLP (last solve)
   int refinements = 0;
