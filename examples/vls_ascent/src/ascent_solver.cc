@@ -48,11 +48,22 @@ MpbvpSolution cold_guess(const IndirectMpbvp& bvp, const Configuration& c, int n
   return bvp.make_guess(guesses);
 }
 
+// Every solve of one solve_ascent call adds its evaluation counts here
+// (the benchmark harness reports them).
+thread_local Evaluations* evaluations = nullptr;
+
+void count(std::int64_t rhs, std::int64_t jacobian) {
+  if (!evaluations) return;
+  evaluations->rhs += rhs;
+  evaluations->jacobian += jacobian;
+}
+
 CorrectorResult collocate(const Mpbvp& problem, const MpbvpSolution& guess, double tolerance) {
   CollocationOptions options;
   options.residual_tolerance = tolerance;
   options.newton.max_iterations = 40;
   const CollocationResult r = solve_collocation(problem, guess, options);
+  count(r.summary.rhs_evaluations, r.summary.jacobian_evaluations);
   return {r.summary.status, r.summary.message, r.solution, r.summary.newton_iterations};
 }
 
@@ -225,6 +236,7 @@ DirectResult solve_direct_ascent(const Configuration& c, const SolveOptions& o, 
   DirectOptions d;
   d.nodes = 21;
   const DirectResult r = solve_direct(ocp, &guess, d);
+  count(r.summary.constraint_evaluations, r.summary.jacobian_evaluations);
   say(o, "direct transcription: " + r.summary.brief_report());
   return r;
 }
@@ -292,9 +304,22 @@ AscentResult solve_with_direct(const Configuration& c, const SolveOptions& o,
   return result;
 }
 
+AscentResult solve_counted(const Configuration& config, const SolveOptions& o);
+
 }  // namespace
 
 AscentResult solve_ascent(const Configuration& config, const SolveOptions& o) {
+  Evaluations counted;
+  evaluations = &counted;
+  AscentResult result = solve_counted(config, o);
+  evaluations = nullptr;
+  result.evaluations = counted;
+  return result;
+}
+
+namespace {
+
+AscentResult solve_counted(const Configuration& config, const SolveOptions& o) {
   const auto start = std::chrono::steady_clock::now();
   vls::validate(config);
   if (o.method == "direct" || o.method == "direct+indirect") return solve_with_direct(config, o, start);
@@ -396,6 +421,7 @@ AscentResult solve_ascent(const Configuration& config, const SolveOptions& o) {
     so.segments_per_phase = o.shooting_segments;
     so.threads = o.threads;
     const ShootingResult sr = solve_shooting(*reached.bvp, solution, so);
+    count(sr.summary.rhs_evaluations, sr.summary.jacobian_evaluations);
     say(o, sr.summary.brief_report());
     result.iterations += sr.summary.iterations;
     result.strategy += ", then multiple shooting from the collocation solution";
@@ -431,5 +457,7 @@ AscentResult solve_ascent(const Configuration& config, const SolveOptions& o) {
   }
   return result;
 }
+
+}  // namespace
 
 }  // namespace vls_ascent

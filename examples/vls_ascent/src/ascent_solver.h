@@ -14,6 +14,7 @@
 //     has, the target is unreachable: the evidence is the Δv budget, the
 //     propellant the minimum-propellant trajectory needs, and the closest
 //     reachable final state from a minimum-miss solve.
+#include <cstdint>
 #include <functional>
 #include <string>
 #include <vector>
@@ -61,6 +62,16 @@ struct Reachability {
   double miss_r_m = 0.0, miss_u_mps = 0.0, miss_v_mps = 0.0;
 };
 
+// Problem-function evaluations over every solve of one solve_ascent call,
+// as the back-ends count them: rhs = pointwise MPBVP right-hand sides
+// (collocation, shooting) or whole NLP constraint evaluations (direct);
+// jacobian = Newton-system Jacobians (collocation, shooting) or NLP
+// constraint Jacobians (direct).
+struct Evaluations {
+  std::int64_t rhs = 0;
+  std::int64_t jacobian = 0;
+};
+
 struct AscentResult {
   libopt::Status status = libopt::Status::kSolverFailure;
   std::string message;
@@ -72,6 +83,7 @@ struct AscentResult {
   Reachability reachability;
   int iterations = 0;                   // Newton iterations, all stages
   int continuation_steps = 0;
+  Evaluations evaluations;
   double wall_time_s = 0.0;
 };
 
