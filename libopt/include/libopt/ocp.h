@@ -81,6 +81,8 @@ class OcpProblem {
   int num_states(int k) const { return phases_[k].model->num_states(); }
   int num_controls(int k) const { return phases_[k].model->num_controls(); }
   const EventModel& event(int e) const { return *events_[e].model; }
+  // The shared statement itself (to wrap it, e.g. libopt/relaxation.h).
+  const std::shared_ptr<const EventModel>& event_model(int e) const { return events_[e].model; }
   const EventOptions& event_options(int e) const { return events_[e].options; }
   const EventTime& event_time(int e) const { return events_[e].time; }
   bool has_event(int e) const { return events_[e].model != nullptr; }

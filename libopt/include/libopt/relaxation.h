@@ -1,0 +1,33 @@
+#pragma once
+// The minimum-violation form of a problem: chosen constraints of one event,
+// ψ_e,i = 0, leave the constraint set and enter the cost as a least-squares
+// penalty in their scaled units (EventOptions::constraint_scale s_i):
+//
+//   J' / cost_scale' = w · J / cost_scale + ½ Σ_i (ψ_e,i / s_i)²
+//
+// Any back-end then returns the closest point to those conditions that the
+// dynamics, bounds and remaining constraints allow — the evidence that a
+// target is unreachable, and how far it is missed. The objective weight
+// w > 0 keeps the problem well posed where many controls reach the same
+// closest point (it picks the best of them); make it small (e.g. 1e-4) so
+// that it barely moves the closest point. For a reachable target the
+// penalty's minimum is then within O(w) of it.
+//
+// The relaxed event keeps its other constraints, its time (fixed or free)
+// and its own cost; every phase is shared with the original problem.
+
+#include <vector>
+
+#include "libopt/ocp.h"
+
+namespace libopt {
+
+// Returns `problem` with constraints `relaxed` (indices into ψ of event
+// `event`; empty: all of them) moved into the cost. Throws
+// std::invalid_argument naming what is wrong (event out of range, an index
+// out of range or repeated, w not positive and finite, problem invalid).
+OcpProblem relax_event_constraints(const OcpProblem& problem, int event,
+                                   std::vector<int> relaxed = {},
+                                   double objective_weight = 1e-4);
+
+}  // namespace libopt
