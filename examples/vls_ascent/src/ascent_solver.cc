@@ -7,6 +7,7 @@
 #include <sstream>
 
 #include "libopt/problems/vls/guess.h"
+#include "libopt/relaxation.h"
 #include "libopt/solvers/collocation.h"
 #include "libopt/solvers/continuation.h"
 #include "libopt/solvers/direct.h"
@@ -175,39 +176,34 @@ Configuration with_last_flow(const Configuration& c, double s) {
   return out;
 }
 
-// The closest reachable final state: the fastest horizontal arrival at the
-// target radius with all propellant burned (FastestArrival), from the cold
-// start, else by continuation in the last stage's flow.
+DirectResult solve_direct_ascent(const Configuration& c, const SolveOptions& o, const OcpProblem& ocp);
+
+// The closest reachable final state: the minimum-violation form of the
+// problem (the orbit-insertion conditions on r, u, v move into the cost as
+// a least-squares penalty in their scaled units, libopt/relaxation.h),
+// solved by direct transcription, which enforces every stage's propellant
+// bound. The objective keeps a small weight so that the closest point's
+// control is unique; it moves the closest point by far less than the miss.
+constexpr double kMissObjectiveWeight = 1e-4;
+
 void closest_reachable_state(const Configuration& c, const SolveOptions& o, Reachability& reach) {
-  vls::AscentOptions po = o.problem;
-  po.fastest_arrival = true;
-  IndirectMpbvp target(vls::make_problem(c, po));
-  CorrectorResult r = collocate(target, cold_guess(target, c, o.guess_nodes), kExploreTolerance);
-  say(o, "closest reachable state (fastest arrival at the target radius): " + to_string(r.status));
-  if (r.status != Status::kConverged) {
-    const MpbvpFamily family = [&](double s) {
-      return std::make_shared<IndirectMpbvp>(vls::make_problem(with_last_flow(c, s), po));
-    };
-    IndirectMpbvp start(vls::make_problem(with_last_flow(c, 0.0), po));
-    const ContinuationResult cr = continue_solution(
-        family, [&](const Mpbvp& p, const MpbvpSolution& g) { return collocate(p, g, kExploreTolerance); },
-        cold_guess(start, with_last_flow(c, 0.0), o.guess_nodes), 0.0, 1.0);
-    say(o, "  " + cr.summary.brief_report());
-    r = {cr.summary.status, cr.summary.message, cr.solution, cr.summary.corrector_iterations};
-  }
-  if (r.status != Status::kConverged) return;
-  r = collocate(target, r.solution, o.residual_tolerance);
-  if (r.status != Status::kConverged) return;
-  const OcpTrajectory tr = target.trajectory(r.solution);
-  const auto& last = tr.phases.back();
-  const Eigen::Index j = last.x.cols() - 1;
+  const OcpProblem ocp = vls::make_problem(c, o.problem);
+  const OcpProblem relaxed = relax_event_constraints(ocp, ocp.num_events() - 1, {}, kMissObjectiveWeight);
+  const DirectResult d = solve_direct_ascent(c, o, relaxed);
+  reach.closest_status = d.status;
+  reach.closest_message = d.summary.message;
+  if (d.status != Status::kConverged) return;
+  const Eigen::MatrixXd& x = d.phases.back().x;
+  const Eigen::Index j = x.cols() - 1;
   reach.closest_converged = true;
-  reach.closest_r_m = last.x(0, j);
-  reach.closest_u_mps = last.x(2, j);
-  reach.closest_v_mps = last.x(3, j);
-  reach.miss_r_m = last.x(0, j) - c.mission.target_radius_m;
-  reach.miss_u_mps = last.x(2, j);
-  reach.miss_v_mps = last.x(3, j) - std::sqrt(c.environment.mu / c.mission.target_radius_m);
+  reach.closest_time_s = d.event_times(d.event_times.size() - 1);
+  reach.closest_r_m = x(0, j);
+  reach.closest_u_mps = x(2, j);
+  reach.closest_v_mps = x(3, j);
+  reach.closest_mass_kg = x(4, j);
+  reach.miss_r_m = x(0, j) - c.mission.target_radius_m;
+  reach.miss_u_mps = x(2, j);
+  reach.miss_v_mps = x(3, j) - std::sqrt(c.environment.mu / c.mission.target_radius_m);
 }
 
 // A direct solution as a trajectory for the checks shared with the

@@ -13,7 +13,7 @@
 //  5. when the optimum burns more last-stage propellant than the vehicle
 //     has, the target is unreachable: the evidence is the Δv budget, the
 //     propellant the minimum-propellant trajectory needs, and the closest
-//     reachable final state from a minimum-miss solve.
+//     reachable final state from a minimum-violation solve (direct).
 #include <cstdint>
 #include <functional>
 #include <string>
@@ -56,8 +56,12 @@ struct Reachability {
   double propellant_needed_kg = 0.0;    // by the minimum-propellant trajectory
   double propellant_available_kg = 0.0;
   std::string evidence;                 // one paragraph
-  // Closest reachable final state (minimum-miss solve), if it converged.
+  // Closest reachable final state: the minimum-violation solve (final
+  // conditions as a scaled least-squares penalty, direct transcription).
   bool closest_converged = false;
+  libopt::Status closest_status = libopt::Status::kSolverFailure;
+  std::string closest_message;          // the direct solver's, when it did not converge
+  double closest_time_s = 0.0, closest_mass_kg = 0.0;
   double closest_r_m = 0.0, closest_u_mps = 0.0, closest_v_mps = 0.0;
   double miss_r_m = 0.0, miss_u_mps = 0.0, miss_v_mps = 0.0;
 };

@@ -36,10 +36,16 @@ nlohmann::json summary_json(const std::string& config_name, const std::string& m
               {"per_stage_mps", reach.budget.per_stage_mps},
               {"required_before_losses_mps", reach.budget.required_mps}}}};
   if (r.status == Status::kUnreachable) {
-    json closest = nullptr;
+    json closest = {{"method", "minimum-violation solve: final conditions as a scaled least-squares "
+                               "penalty, direct transcription (Ipopt)"},
+                    {"status", to_string(reach.closest_status)}};
     if (reach.closest_converged) {
-      closest = {{"r_m", reach.closest_r_m}, {"u_mps", reach.closest_u_mps}, {"v_mps", reach.closest_v_mps},
-                 {"miss_r_m", reach.miss_r_m}, {"miss_u_mps", reach.miss_u_mps}, {"miss_v_mps", reach.miss_v_mps}};
+      closest.update({{"t_s", reach.closest_time_s}, {"r_m", reach.closest_r_m},
+                      {"u_mps", reach.closest_u_mps}, {"v_mps", reach.closest_v_mps},
+                      {"m_kg", reach.closest_mass_kg}, {"miss_r_m", reach.miss_r_m},
+                      {"miss_u_mps", reach.miss_u_mps}, {"miss_v_mps", reach.miss_v_mps}});
+    } else {
+      closest["message"] = reach.closest_message;
     }
     s["unreachable"] = {{"evidence", reach.evidence},
                         {"last_stage_propellant_needed_kg", reach.propellant_needed_kg},
@@ -125,10 +131,14 @@ std::string final_report(const AscentResult& r) {
     const Reachability& reach = r.reachability;
     if (reach.closest_converged) {
       std::snprintf(line, sizeof line,
-                    "closest reachable state: r %.0f m (miss %.0f m), u %.1f m/s, v %.1f m/s (miss %.1f m/s)\n",
-                    reach.closest_r_m, reach.miss_r_m, reach.closest_u_mps, reach.closest_v_mps,
-                    reach.miss_v_mps);
+                    "closest reachable state (minimum-violation solve) at t = %.1f s: r %.0f m (miss %.0f m), "
+                    "u %.1f m/s, v %.1f m/s (miss %.1f m/s), m %.1f kg\n",
+                    reach.closest_time_s, reach.closest_r_m, reach.miss_r_m, reach.closest_u_mps,
+                    reach.closest_v_mps, reach.miss_v_mps, reach.closest_mass_kg);
       s << line;
+    } else {
+      s << "closest reachable state: the minimum-violation solve ended " << to_string(reach.closest_status)
+        << " (" << reach.closest_message << ")\n";
     }
     return s.str();
   }

@@ -1,10 +1,11 @@
 #include "libopt/problems/vls/ascent.h"
 
+#include <limits>
 #include <stdexcept>
 
 namespace libopt::vls {
 
-PhaseLayout phase_layout(const Configuration& c, bool trailing_coast) {
+PhaseLayout phase_layout(const Configuration& c) {
   PhaseLayout layout;
   const int n = static_cast<int>(c.stages.size());
   for (int i = 0; i < n; ++i) {
@@ -14,18 +15,17 @@ PhaseLayout phase_layout(const Configuration& c, bool trailing_coast) {
     }
     layout.stage_of_phase.push_back(i);
   }
-  if (trailing_coast) layout.stage_of_phase.push_back(-1);
   return layout;
 }
 
 OcpProblem make_problem(const Configuration& c, const AscentOptions& options) {
   validate(c);
-  const PhaseLayout layout = phase_layout(c, options.fastest_arrival);
-  const bool min_time =
-      c.mission.objective == Objective::kMinimumTime && !options.fastest_arrival;
+  const PhaseLayout layout = phase_layout(c);
+  const bool min_time = c.mission.objective == Objective::kMinimumTime;
+  const std::vector<double> burnout = burnout_masses(c);
   OcpProblem ocp;
   ocp.set_time_scale(100.0);
-  ocp.set_cost_scale(options.fastest_arrival ? 1e3 : min_time ? 100.0 : 1000.0);
+  ocp.set_cost_scale(min_time ? 100.0 : 1000.0);
   Eigen::VectorXd state_scale(5);
   state_scale << 1e6, 1.0, 1e3, 1e3, 1e4;
   for (int k = 0; k < layout.num_phases(); ++k) {
@@ -47,6 +47,8 @@ OcpProblem make_problem(const Configuration& c, const AscentOptions& options) {
       phase.aero_scale = c.aero_scale;
       phase.max_dynamic_pressure = options.max_dynamic_pressure_pa;
       po.name = s.name;
+      po.state_lower = Eigen::VectorXd::Constant(5, -std::numeric_limits<double>::infinity());
+      po.state_lower(4) = burnout[si];  // the propellant it has
       po.control_names = {"beta"};
       po.angle_controls = {true};
     }
@@ -60,7 +62,6 @@ OcpProblem make_problem(const Configuration& c, const AscentOptions& options) {
   eo.name = "lift-off";
   eo.constraint_scale = state_scale;
   ocp.set_event(0, make_event(launch), EventTime::fixed(0.0), eo);
-  const std::vector<double> burnout = burnout_masses(c);
   double t = 0.0;
   for (int k = 0; k + 1 < layout.num_phases(); ++k) {
     const int si = layout.stage_of_phase[k];
@@ -82,13 +83,6 @@ OcpProblem make_problem(const Configuration& c, const AscentOptions& options) {
   }
   const Stage& last = c.stages.back();
   EventOptions fe;
-  if (options.fastest_arrival) {
-    fe.name = "arrival at the target radius (fastest, after a coast)";
-    fe.constraint_scale = Eigen::Vector2d(1e6, 1e3);
-    ocp.set_event(layout.num_phases(), make_event(FastestArrival{c.mission.target_radius_m}),
-                  EventTime::free_time(t + 300.0, 0.0, 1e5), fe);
-    return ocp;
-  }
   fe.name = "orbit insertion";
   fe.constraint_scale = Eigen::Vector3d(1e6, 1e3, 1e3);
   ocp.set_event(layout.num_phases(),

@@ -1,6 +1,8 @@
 #include "libopt/problems/vls/guess.h"
 
 #include <cmath>
+#include <stdexcept>
+#include <string>
 
 #include "libopt/problems/vls/ascent.h"
 
@@ -8,9 +10,12 @@ namespace libopt::vls {
 
 std::vector<StateGuess> initial_state_guess(const Configuration& c, const OcpProblem& problem,
                                             int nodes) {
-  // The problem may end with a coast after the last burnout (fastest arrival).
+  const PhaseLayout layout = phase_layout(c);
   const int N = problem.num_phases();
-  const PhaseLayout layout = phase_layout(c, N > phase_layout(c).num_phases());
+  if (N != layout.num_phases())
+    throw std::invalid_argument("initial_state_guess: the problem has " + std::to_string(N) +
+                                " phases, the configuration " +
+                                std::to_string(layout.num_phases()));
   std::vector<double> te(N + 1);
   for (int e = 0; e <= N; ++e) te[e] = problem.event_time(e).value;
   const double tf = te[N];

@@ -89,6 +89,15 @@ TEST_CASE("nominal-3stage and vls-4stage without coast are diagnosed unreachable
     CHECK_FALSE(r.reachability.budget.sufficient());
     CHECK(r.reachability.propellant_needed_kg > r.reachability.propellant_available_kg);
     CHECK_THAT(r.message, Catch::Contains("burns more last-stage propellant"));
+    // The minimum-violation solve ends with every stage burned out (the
+    // lift-off mass less all propellant and dropped structure) short of
+    // the orbit's speed.
+    const auto& reach = r.reachability;
+    INFO(reach.closest_message);
+    REQUIRE(reach.closest_converged);
+    CHECK(reach.closest_mass_kg == Approx(50591.0 - 28888 - 5922 - 7184 - 1664 - 4452).margin(1e-3));
+    CHECK(reach.closest_time_s == Approx(63.0 + 62.0 + 58.0).margin(1e-3));
+    CHECK(reach.miss_v_mps < -500.0);
   }
   SECTION("vls-4stage, coast switched off") {
     vls::Configuration c = vls::named_configuration("vls-4stage");
@@ -99,5 +108,10 @@ TEST_CASE("nominal-3stage and vls-4stage without coast are diagnosed unreachable
     // Δv to spare, and still out of reach: the budget check alone cannot tell.
     CHECK(r.reachability.budget.sufficient());
     CHECK(r.reachability.propellant_needed_kg > r.reachability.propellant_available_kg);
+    const auto& reach = r.reachability;
+    INFO(reach.closest_message);
+    REQUIRE(reach.closest_converged);
+    CHECK(reach.closest_mass_kg == Approx(427.0).margin(1e-3));  // stage 4 burned out
+    CHECK(std::abs(reach.miss_r_m) + 1e3 * std::abs(reach.miss_u_mps) + 1e3 * std::abs(reach.miss_v_mps) > 1e3);
   }
 }

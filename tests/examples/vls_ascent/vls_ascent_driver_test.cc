@@ -48,6 +48,9 @@ TEST_CASE("vls_ascent: the nominal vehicle exits 3 with the evidence in the summ
   const nlohmann::json s = nlohmann::json::parse(in);
   CHECK(s.at("status") == "unreachable");
   CHECK(s.at("unreachable").at("last_stage_propellant_needed_kg").get<double>() > 4452.0);
+  const auto& closest = s.at("unreachable").at("closest_reachable_state");
+  CHECK(closest.at("status") == "converged");
+  CHECK(closest.at("miss_v_mps").get<double>() < -500.0);
   CHECK(s.at("delta_v_budget").at("ideal_mps").get<double>() < 7044.0);
   fs::remove_all(out);
 }

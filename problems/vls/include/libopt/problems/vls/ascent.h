@@ -5,8 +5,10 @@
 //   horizontal); one phase per stage burn (and a coast before the last
 //   stage when asked); at each burnout the mass reaches its burnout value
 //   and drops the stage structure; the last stage burns until the target
-//   circular orbit (free final time). Objective: minimum time (L = 1) or
-//   maximum final mass (φ = −m(t_f)).
+//   circular orbit (free final time), and no stage burns more than its
+//   propellant (a lower bound on the mass of each burn: the direct path
+//   enforces it, the indirect path's solutions are checked against it).
+//   Objective: minimum time (L = 1) or maximum final mass (φ = −m(t_f)).
 #include <cmath>
 
 #include <Eigen/Core>
@@ -165,29 +167,9 @@ struct TargetOrbit {
   }
 };
 
-// The closest the vehicle comes to the target when it cannot reach it:
-// all stages burn out, an unpowered coast follows, and the vehicle arrives
-// horizontally at the target radius as fast as it can:
-//   maximise v(t_f) subject to r = r_f, u = 0 at the end of the coast.
-// The miss is then v(t_f) − sqrt(μ/r_f) < 0.
-struct FastestArrival {
-  double radius = 0.0;
-  int num_constraints() const { return 2; }
-  template <class T>
-  void constraints(const T&, const Vec<T>& x, const Vec<T>&, const Vec<T>&, Vec<T>& psi) const {
-    psi(0) = x(0) - radius;
-    psi(1) = x(2);
-  }
-  template <class T>
-  T cost(const T&, const Vec<T>& x, const Vec<T>&, const Vec<T>&) const {
-    return -x(3);
-  }
-};
-
 struct AscentOptions {
   double max_dynamic_pressure_pa = 0.0;  // > 0: q cap as a path constraint (direct path)
   double coast_guess_s = 800.0;          // initial guess of the coast length
-  bool fastest_arrival = false;          // closest approach instead (see FastestArrival)
 };
 
 // Phase layout of a configuration.
@@ -196,9 +178,7 @@ struct PhaseLayout {
   int coast_phase = -1;
   int num_phases() const { return static_cast<int>(stage_of_phase.size()); }
 };
-// `trailing_coast`: an unpowered phase after the last burnout (the
-// fastest-arrival problem).
-PhaseLayout phase_layout(const Configuration& c, bool trailing_coast = false);
+PhaseLayout phase_layout(const Configuration& c);
 
 // The multi-phase statement. Event times (burnouts, ignition, arrival) are
 // free; their guesses come from the burn times.
