@@ -1,6 +1,18 @@
 # libopt_bench: runs the back-ends on the repository's problems, repeated
 # with a warm-up, and reports medians and spreads (not part of the tests'
-# pass/fail; a smoke test runs --quick).
-add_executable(libopt_bench main.cc cases.cc)
-target_link_libraries(libopt_bench PRIVATE vls_ascent_lib libopt::orbit_raising libopt::lqr
-  libopt::riccati libopt::collocation libopt::shooting libopt::direct libopt_driver Threads::Threads)
+# pass/fail; a smoke test runs --quick). See benchmarks/README.md.
+add_executable(libopt_bench
+  main.cc
+  report.cc
+  cases.cc
+  solver_outcomes.cc
+  orbit_cases.cc
+  lq_cases.cc
+  staging_cases.cc
+  vls_cases.cc)
+# examples/ on the path for "stage_mass/cases.h": the stage_mass driver's
+# header has the same file name as this harness's cases.h.
+target_include_directories(libopt_bench PRIVATE ${PROJECT_SOURCE_DIR}/examples)
+target_link_libraries(libopt_bench PRIVATE vls_ascent_lib stage_mass_cases libopt::orbit_raising
+  libopt::lqr libopt::riccati libopt::collocation libopt::shooting libopt::direct libopt_driver
+  Threads::Threads)

@@ -1,21 +1,90 @@
-// libopt_bench: which method wins on which problem, and how the toolkit's
-// speed moves over time. Every case runs once to warm up, then --repeat
-// times; the table gives the median, min and max wall time, iterations,
-// objective and residual, and the speed-up of each thread count against one
-// thread measured in the same run.
+// libopt_bench: which method wins on which problem, whether the methods
+// agree, and how the toolkit's speed moves over time. Every case runs once
+// to warm up, then --repeat times; the table gives the median, min and max
+// wall time, iterations, evaluation counts, objective, its agreement with
+// the problem's reference method and the residual, and the speed-up and
+// efficiency of each thread count against one thread measured in the same
+// run. See benchmarks/README.md.
 //
 //   libopt_bench [--quick] [--threads 1,2] [--repeat 5] [--output DIR]
 #include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <cstdio>
-#include <iostream>
-#include <sstream>
 #include <map>
+#include <sstream>
 #include <thread>
 
 #include "cases.h"
 #include "driver/cli.h"
 #include "driver/output.h"
+#include "report.h"
+
+namespace {
+
+double median_of_sorted(const std::vector<double>& v) {
+  const std::size_t n = v.size();
+  return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
+}
+
+// The same answer from every run (the solvers are deterministic, whatever
+// the thread count); a difference means a bug, so it is reported.
+bool same_answer(const bench::Outcome& a, const bench::Outcome& b) {
+  return a.converged == b.converged && a.iterations == b.iterations && a.objective == b.objective &&
+         a.function_evaluations == b.function_evaluations &&
+         a.jacobian_evaluations == b.jacobian_evaluations;
+}
+
+// One warm-up run (caches, lazy initialisation, page faults), then
+// `repeat` timed runs.
+bench::Row measure(const bench::Case& c, int repeat) {
+  bench::Row row;
+  row.problem = c.problem;
+  row.method = c.method;
+  row.threads = c.threads;
+  row.reference = c.reference;
+  const bench::Outcome warm = c.run();
+  std::vector<double> times;
+  for (int i = 0; i < repeat; ++i) {
+    const auto t0 = std::chrono::steady_clock::now();
+    row.outcome = c.run();
+    times.push_back(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
+    row.identical_runs = row.identical_runs && same_answer(warm, row.outcome);
+  }
+  std::sort(times.begin(), times.end());
+  row.time = {median_of_sorted(times), times.front(), times.back()};
+  return row;
+}
+
+// Speed-ups against the 1-thread row, agreement against the reference row,
+// from the rows measured so far (a problem's reference comes first).
+class Comparisons {
+ public:
+  void complete(bench::Row& row, const std::string& key) {
+    if (row.threads == 1) one_thread_[key] = row.time.median_s;
+    const auto base = one_thread_.find(key);
+    row.speedup = base != one_thread_.end() ? base->second / row.time.median_s : NAN;
+    row.efficiency = row.speedup / row.threads;
+    if (key == row.reference && row.outcome.converged && !reference_.count(key))
+      reference_[key] = row.outcome.objective;
+    const auto ref = reference_.find(row.reference);
+    row.agreement = ref != reference_.end() && row.outcome.converged
+                        ? std::fabs(row.outcome.objective - ref->second) / std::fabs(ref->second)
+                        : NAN;
+  }
+
+ private:
+  std::map<std::string, double> one_thread_, reference_;
+};
+
+std::vector<int> all_core_counts() {
+  std::vector<int> t;
+  const int cores = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  for (int i = 1; i <= cores; ++i) t.push_back(i);
+  return t;
+}
+
+}  // namespace
 
 int main(int argc, char** argv) {
   CLI::App app{"libopt benchmark harness"};
@@ -23,60 +92,40 @@ int main(int argc, char** argv) {
   int repeat = 5;
   std::vector<int> threads;
   std::string output = "bench-out";
-  app.add_flag("--quick", quick, "tiny configuration (smoke test)");
+  app.add_flag("--quick", quick, "tiny configuration (smoke test): cheap cases, at most 2 timed runs");
   app.add_option("--threads", threads, "thread counts for multiple shooting (default 1..all cores)")
       ->delimiter(',')
       ->check(CLI::Range(1, 256));
   app.add_option("--repeat", repeat, "timed runs per case (after one warm-up)")->check(CLI::Range(1, 1000));
   app.add_option("--output", output, "directory for results.json and results.csv");
   return driver::run_driver(app, argc, argv, [&]() -> int {
-    if (threads.empty()) {
-      const int cores = std::max(1u, std::thread::hardware_concurrency());
-      for (int t = 1; t <= cores; ++t) threads.push_back(t);
-    }
+    if (threads.empty()) threads = all_core_counts();
     if (quick) repeat = std::min(repeat, 2);
     nlohmann::json rows = nlohmann::json::array();
-    std::ostringstream csv_text;
-    csv_text << "problem,method,threads,median_s,min_s,max_s,iterations,objective,max_residual,converged\n";
-    std::printf("| problem | method | threads | median (s) | min (s) | max (s) | speed-up | iterations | objective | max residual |\n");
-    std::printf("| --- | --- | --- | --- | --- | --- | --- | --- | --- | --- |\n");
-    std::map<std::string, double> one_thread;
-    bool all_converged = true;
+    std::string csv = bench::csv_header();
+    std::ostringstream failures;
+    Comparisons comparisons;
+    std::fputs(bench::markdown_header().c_str(), stdout);
     for (const bench::Case& c : bench::all_cases(threads, quick)) {
-      bench::Outcome out = c.run();  // warm-up
-      std::vector<double> times;
-      for (int i = 0; i < repeat; ++i) {
-        const auto t0 = std::chrono::steady_clock::now();
-        out = c.run();
-        times.push_back(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
-      }
-      std::sort(times.begin(), times.end());
-      const double median = times.size() % 2 ? times[times.size() / 2]
-                                             : 0.5 * (times[times.size() / 2 - 1] + times[times.size() / 2]);
-      const std::string key = c.problem + "/" + c.method;
-      if (c.threads == 1) one_thread[key] = median;
-      const double speedup = one_thread.count(key) ? one_thread[key] / median : NAN;
-      all_converged = all_converged && out.converged;
-      std::printf("| %s | %s | %d | %.4f | %.4f | %.4f | %.2f | %d | %.10g | %.1e |%s\n", c.problem.c_str(),
-                  c.method.c_str(), c.threads, median, times.front(), times.back(), speedup, out.iterations,
-                  out.objective, out.max_residual, out.converged ? "" : " NOT CONVERGED");
+      bench::Row row = measure(c, repeat);
+      comparisons.complete(row, c.key());
+      std::fputs(bench::markdown_row(row).c_str(), stdout);
       std::fflush(stdout);
-      rows.push_back({{"problem", c.problem}, {"method", c.method}, {"threads", c.threads},
-                      {"median_s", median}, {"min_s", times.front()}, {"max_s", times.back()},
-                      {"iterations", out.iterations}, {"objective", out.objective},
-                      {"max_residual", out.max_residual}, {"converged", out.converged},
-                      {"speedup_vs_1_thread", std::isnan(speedup) ? nlohmann::json(nullptr) : nlohmann::json(speedup)}});
-      char line[512];
-      std::snprintf(line, sizeof line, "%s,%s,%d,%.6g,%.6g,%.6g,%d,%.12g,%.3e,%d\n", c.problem.c_str(),
-                    c.method.c_str(), c.threads, median, times.front(), times.back(), out.iterations,
-                    out.objective, out.max_residual, out.converged ? 1 : 0);
-      csv_text << line;
+      if (!row.outcome.converged)
+        failures << c.key() << " (" << c.threads << " threads): " << row.outcome.message << "\n";
+      if (!row.identical_runs) failures << c.key() << " (" << c.threads << " threads): runs differ\n";
+      rows.push_back(bench::json_row(row));
+      csv += bench::csv_row(row);
     }
     driver::OutputFiles files(output);
-    files.add_json("results.json", {{"repeat", repeat}, {"hardware_threads", std::thread::hardware_concurrency()},
+    files.add_json("results.json", {{"repeat", repeat},
+                                    {"warmup_runs", 1},
+                                    {"quick", quick},
+                                    {"hardware_threads", std::thread::hardware_concurrency()},
                                     {"results", rows}});
-    files.add("results.csv", csv_text.str());
+    files.add("results.csv", csv);
     files.commit();
-    return all_converged ? driver::kExitSolved : driver::kExitFailed;
+    if (!failures.str().empty()) std::fprintf(stderr, "\n%s", failures.str().c_str());
+    return failures.str().empty() ? driver::kExitSolved : driver::kExitFailed;
   });
 }

@@ -1,0 +1,63 @@
+#!/usr/bin/env python3
+"""Checks the files of a libopt_bench run (the second half of the smoke test).
+
+    check_results.py DIR PROBLEM...
+
+results.json and results.csv must exist with one row per case and every key
+documented in benchmarks/README.md, every PROBLEM must have a row, every row
+must have converged, and a row compared with a reference method must agree
+with it to 1e-5 relative (deterministic numerics; timings are never checked).
+Exits 1 with a message on the first failure.
+"""
+import csv
+import json
+import sys
+
+KEYS = ["problem", "method", "threads", "median_s", "min_s", "max_s", "iterations",
+        "objective", "max_residual", "converged", "speedup_vs_1_thread", "efficiency",
+        "function_evaluations", "jacobian_evaluations", "hessian_evaluations",
+        "reference", "agreement", "identical_runs"]
+MAX_AGREEMENT = 1e-5
+
+
+def fail(what):
+    sys.exit(f"libopt_bench results: {what}")
+
+
+def main(directory, problems):
+    try:
+        with open(f"{directory}/results.json") as f:
+            rows = json.load(f)["results"]
+        with open(f"{directory}/results.csv", newline="") as f:
+            csv_rows = list(csv.DictReader(f))
+    except (OSError, ValueError, KeyError) as e:
+        fail(f"cannot read the results in {directory}: {e}")
+    if not rows:
+        fail("results.json has no rows")
+    if len(csv_rows) != len(rows):
+        fail(f"results.csv has {len(csv_rows)} rows, results.json {len(rows)}")
+    missing = [k for k in KEYS if k not in csv_rows[0]]
+    if missing:
+        fail(f"results.csv lacks columns {missing}")
+    for row in rows:
+        name = f"{row.get('problem')}/{row.get('method')} ({row.get('threads')} threads)"
+        missing = [k for k in KEYS if k not in row]
+        if missing:
+            fail(f"{name} lacks keys {missing}")
+        if not row["converged"]:
+            fail(f"{name} did not converge: {row.get('message', '')}")
+        if not row["min_s"] <= row["median_s"] <= row["max_s"]:
+            fail(f"{name}: median time outside [min, max]")
+        if row["agreement"] is not None and row["agreement"] > MAX_AGREEMENT:
+            fail(f"{name} disagrees with {row['reference']}: {row['agreement']:.3g}")
+    seen = {row["problem"] for row in rows}
+    absent = [p for p in problems if p not in seen]
+    if absent:
+        fail(f"no rows for {absent}")
+    print(f"libopt_bench results: {len(rows)} rows with every key")
+
+
+if __name__ == "__main__":
+    if len(sys.argv) < 2:
+        sys.exit(__doc__)
+    main(sys.argv[1], sys.argv[2:])
