@@ -6,13 +6,14 @@
 // efficiency of each thread count against one thread measured in the same
 // run. See benchmarks/README.md.
 //
-//   libopt_bench [--quick] [--threads 1,2] [--repeat 5] [--output DIR]
+//   libopt_bench [--quick] [--threads 1,2] [--repeat 5] [--problems a,b] [--output DIR]
 #include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <map>
 #include <sstream>
+#include <stdexcept>
 #include <thread>
 
 #include "cases.h"
@@ -77,6 +78,25 @@ class Comparisons {
   std::map<std::string, double> one_thread_, reference_;
 };
 
+// The cases of the named problems (all when none is named). An unknown
+// name is a usage error (exit 2), not an empty run.
+std::vector<bench::Case> selected(std::vector<bench::Case> cases, const std::vector<std::string>& problems) {
+  if (problems.empty()) return cases;
+  std::vector<std::string> known;  // in case order
+  for (const bench::Case& c : cases)
+    if (std::find(known.begin(), known.end(), c.problem) == known.end()) known.push_back(c.problem);
+  for (const std::string& p : problems) {
+    if (std::find(known.begin(), known.end(), p) != known.end()) continue;
+    std::string list;
+    for (const std::string& k : known) list += (list.empty() ? "" : ", ") + k;
+    throw std::invalid_argument("--problems: no problem '" + p + "' in this configuration (known: " + list + ")");
+  }
+  std::vector<bench::Case> out;
+  for (bench::Case& c : cases)
+    if (std::find(problems.begin(), problems.end(), c.problem) != problems.end()) out.push_back(std::move(c));
+  return out;
+}
+
 std::vector<int> all_core_counts() {
   std::vector<int> t;
   const int cores = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
@@ -91,22 +111,25 @@ int main(int argc, char** argv) {
   bool quick = false;
   int repeat = 5;
   std::vector<int> threads;
+  std::vector<std::string> problems;
   std::string output = "bench-out";
   app.add_flag("--quick", quick, "tiny configuration (smoke test): cheap cases, at most 2 timed runs");
   app.add_option("--threads", threads, "thread counts for multiple shooting (default 1..all cores)")
       ->delimiter(',')
       ->check(CLI::Range(1, 256));
   app.add_option("--repeat", repeat, "timed runs per case (after one warm-up)")->check(CLI::Range(1, 1000));
+  app.add_option("--problems", problems, "run only these problems (default: all)")->delimiter(',');
   app.add_option("--output", output, "directory for results.json and results.csv");
   return driver::run_driver(app, argc, argv, [&]() -> int {
     if (threads.empty()) threads = all_core_counts();
     if (quick) repeat = std::min(repeat, 2);
+    const std::vector<bench::Case> cases = selected(bench::all_cases(threads, quick), problems);
     nlohmann::json rows = nlohmann::json::array();
     std::string csv = bench::csv_header();
     std::ostringstream failures;
     Comparisons comparisons;
     std::fputs(bench::markdown_header().c_str(), stdout);
-    for (const bench::Case& c : bench::all_cases(threads, quick)) {
+    for (const bench::Case& c : cases) {
       bench::Row row = measure(c, repeat);
       comparisons.complete(row, c.key());
       std::fputs(bench::markdown_row(row).c_str(), stdout);
