@@ -50,6 +50,18 @@ void VlsHessianBlock(benchmark::State& state) {
 }
 BENCHMARK(VlsHessianBlock);
 
+// One step of the control solve: H̃ and its first two derivatives in u only.
+void VlsControlHessian(benchmark::State& state) {
+  VlsPoint p;
+  PhaseEvaluation e;
+  for (auto _ : state) {
+    p.ocp.phase(0).evaluate(30.0, p.x, p.u, Eigen::VectorXd(), DerivativeOrder::kSecond,
+                            PhaseVariables::kControls, &p.w, &e);
+    benchmark::DoNotOptimize(e.hessian.data());
+  }
+}
+BENCHMARK(VlsControlHessian);
+
 void VlsControlSolve(benchmark::State& state) {
   VlsPoint p;
   IndirectMpbvp bvp(p.ocp);
@@ -80,6 +92,26 @@ void VlsMpbvpRhsWithJacobians(benchmark::State& state) {
   }
 }
 BENCHMARK(VlsMpbvpRhsWithJacobians);
+
+// The residual-only evaluation (line searches, defect estimates): the
+// control solve plus one value of the augmented dynamics.
+void VlsMpbvpRhsValue(benchmark::State& state) {
+  VlsPoint p;
+  IndirectMpbvp bvp(p.ocp);
+  Eigen::VectorXd y(10);
+  y << p.x.cwiseQuotient(p.ocp.state_scale(0)), -1.0, 0.0, -1.0, -1.0, 0.0;
+  Eigen::VectorXd P = Eigen::VectorXd::Zero(bvp.num_parameters());
+  P(0) = 0.63;
+  P(1) = 1.25;
+  P(2) = 3.2;
+  Eigen::VectorXd F;
+  std::string error;
+  for (auto _ : state) {
+    bvp.rhs(0, 0.5, y, P, F, nullptr, nullptr, &error);
+    benchmark::DoNotOptimize(F.data());
+  }
+}
+BENCHMARK(VlsMpbvpRhsValue);
 
 void OrbitMpbvpRhsWithJacobians(benchmark::State& state) {
   IndirectMpbvp bvp(orbit_raising::make_problem());

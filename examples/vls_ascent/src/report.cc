@@ -30,6 +30,7 @@ nlohmann::json summary_json(const std::string& config_name, const std::string& m
             {"strategy", r.strategy},
             {"iterations", r.iterations},
             {"continuation_steps", r.continuation_steps},
+            {"evaluations", {{"rhs", r.evaluations.rhs}, {"jacobian", r.evaluations.jacobian}}},
             {"wall_time_s", r.wall_time_s},
             {"delta_v_budget",
              {{"ideal_mps", reach.budget.ideal_mps},

@@ -28,6 +28,15 @@ using Ad1 = Eigen::AutoDiffScalar<AdDerivatives>;
 using Ad2Derivatives = Eigen::Matrix<Ad1, Eigen::Dynamic, 1, 0, kMaxPhaseVariables, 1>;
 using Ad2 = Eigen::AutoDiffScalar<Ad2Derivatives>;
 
+// Fixed-size variants for phase functions of few variables: N derivative
+// slots of which the first `count` are seeded (the rest stay zero). No size
+// bookkeeping and small objects make them an order of magnitude faster than
+// Ad1/Ad2 (e.g. the control solve, differentiated in the controls only).
+template <int N>
+using AdFixed1 = Eigen::AutoDiffScalar<Eigen::Matrix<double, N, 1>>;
+template <int N>
+using AdFixed2 = Eigen::AutoDiffScalar<Eigen::Matrix<AdFixed1<N>, N, 1>>;
+
 // Dynamically sized variants for event (boundary) functions.
 using AdDynDerivatives = Eigen::VectorXd;
 using AdDyn1 = Eigen::AutoDiffScalar<AdDynDerivatives>;

@@ -127,10 +127,52 @@ bool all_finite(const PhaseEvaluation& e);
 void normalize(Ad1& s, int count);
 void normalize(Ad2& s, int count);
 
+// The same for the fixed-size types (count ≤ N; slots beyond count are 0).
+template <int N>
+void seed(AdFixed1<N>& s, double v, int index, int) {
+  s.value() = v;
+  s.derivatives().setZero();
+  if (index >= 0) s.derivatives()(index) = 1.0;
+}
+template <int N>
+void seed(AdFixed2<N>& s, double v, int index, int count) {
+  seed<N>(s.value(), v, index, count);
+  for (int j = 0; j < N; ++j) seed<N>(s.derivatives()(j), j == index ? 1.0 : 0.0, -1, count);
+}
+template <int N>
+double ad_value(const AdFixed1<N>& s) { return s.value(); }
+template <int N>
+double ad_value(const AdFixed2<N>& s) { return s.value().value(); }
+template <int N>
+void ad_gradient(const AdFixed1<N>& s, int count, double* row) {
+  for (int j = 0; j < count; ++j) row[j] = s.derivatives()(j);
+}
+template <int N>
+void ad_gradient(const AdFixed2<N>& s, int count, double* row) {
+  ad_gradient<N>(s.value(), count, row);
+}
+template <int N>
+void ad_hessian(const AdFixed2<N>& s, int count, Eigen::MatrixXd& h) {
+  h.resize(count, count);
+  for (int i = 0; i < count; ++i)
+    for (int j = 0; j < count; ++j) h(i, j) = s.derivatives()(i).derivatives()(j);
+}
+template <int N>
+void normalize(AdFixed1<N>&, int) {}
+template <int N>
+void normalize(AdFixed2<N>&, int) {}
+
+// Second-order scalar types have AD scalars as derivative entries.
+template <class S>
+inline constexpr bool kSecondOrder = !std::is_same_v<typename S::DerType::Scalar, double>;
+
 }  // namespace internal
 
 template <class UserPhase>
 class PhaseAdapter final : public PhaseModel {
+  // Up to this many variables, derivatives use the fixed-size AD types.
+  static constexpr int kSmallVariables = 8;
+
  public:
   explicit PhaseAdapter(UserPhase phase) : phase_(std::move(phase)) {}
 
@@ -160,10 +202,27 @@ class PhaseAdapter final : public PhaseModel {
                 const Eigen::Ref<const Eigen::VectorXd>& p, DerivativeOrder order,
                 PhaseVariables vars, const PhaseWeights* weights,
                 PhaseEvaluation* out) const override {
+    const int nv = num_variables(vars, static_cast<int>(p.size()));
     switch (order) {
       case DerivativeOrder::kValue: evaluate_values(t, x, u, p, out); break;
-      case DerivativeOrder::kFirst: evaluate_ad<Ad1>(t, x, u, p, vars, nullptr, out); break;
-      case DerivativeOrder::kSecond: evaluate_ad<Ad2>(t, x, u, p, vars, weights, out); break;
+      case DerivativeOrder::kFirst:
+        if (nv <= kSmallVariables)
+          evaluate_ad<AdFixed1<kSmallVariables>>(t, x, u, p, vars, nullptr, out);
+        else
+          evaluate_ad<Ad1>(t, x, u, p, vars, nullptr, out);
+        break;
+      case DerivativeOrder::kSecond:
+        // The control solve differentiates in one or two controls only;
+        // most phases have few enough variables for the padded fixed size.
+        if (nv == 1)
+          evaluate_ad<AdFixed2<1>>(t, x, u, p, vars, weights, out);
+        else if (nv == 2)
+          evaluate_ad<AdFixed2<2>>(t, x, u, p, vars, weights, out);
+        else if (nv <= kSmallVariables)
+          evaluate_ad<AdFixed2<kSmallVariables>>(t, x, u, p, vars, weights, out);
+        else
+          evaluate_ad<Ad2>(t, x, u, p, vars, weights, out);
+        break;
     }
     out->finite = internal::all_finite(*out);
   }
@@ -237,7 +296,7 @@ class PhaseAdapter final : public PhaseModel {
       internal::ad_gradient(g(i), nv, row.data());
       out->dg.row(i) = row;
     }
-    if constexpr (std::is_same_v<S, Ad2>) {
+    if constexpr (internal::kSecondOrder<S>) {
       // Hessian of the weighted sum S = w_L L + w_fᵀ f + w_gᵀ g, formed in
       // Ad2 arithmetic so that only one Hessian is extracted.
       S sum;
