@@ -27,7 +27,10 @@ namespace vls_ascent {
 
 struct SolveOptions {
   std::string method = "collocation";   // "collocation" | "shooting" | "direct" | "direct+indirect"
-  double residual_tolerance = 1e-7;     // collocation defect
+  // Collocation defect. 1e-6 meets every check of a converged solution
+  // with a margin of 10-20 (thesis: max |H| 3e-9, re-simulation 0.3 m and
+  // 0.005 m/s against 100 m and 0.1 m/s) on half the mesh of 1e-7.
+  double residual_tolerance = 1e-6;
   int guess_nodes = 11;                 // per phase
   int shooting_segments = 8;            // per phase
   int threads = 1;                      // shooting

@@ -56,7 +56,10 @@ bool estimate_residuals(const Mpbvp& problem, const MpbvpSolution& s,
   return true;
 }
 
-// New meshes: intervals over tolerance split in two, or three when far over.
+// New meshes: intervals over tolerance split in two, or three when far
+// over. (Predicting the parts from the residual's h³ rate saves a pass or
+// two on smooth problems, but overshoots into the round-off floor of the
+// residual on stiff ones such as the long-horizon LQ problem.)
 std::vector<Eigen::VectorXd> refine(const MpbvpSolution& s, const MeshResiduals& res, double tol) {
   std::vector<Eigen::VectorXd> meshes;
   for (size_t k = 0; k < s.phases.size(); ++k) {
@@ -95,6 +98,13 @@ MpbvpSolution interpolate(const MpbvpSolution& s, const std::vector<Eigen::Matri
     out.phases.push_back(std::move(m));
   }
   return out;
+}
+
+// Residuals are small numbers: std::to_string's %f would print 0.000000.
+std::string sci(double v) {
+  char buffer[32];
+  std::snprintf(buffer, sizeof buffer, "%.3g", v);
+  return buffer;
 }
 
 int count_points(const std::vector<Eigen::VectorXd>& meshes) {
@@ -191,12 +201,12 @@ CollocationResult solve_collocation(const Mpbvp& problem, const MpbvpSolution& g
     sum.rhs_evaluations += system.rhs_evaluations() + evaluations;
     sum.max_residual = res.max;
     if (res.max <= options.residual_tolerance) {
-      return finish(Status::kConverged, "converged: residual " + std::to_string(res.max) +
-                                            " <= " + std::to_string(options.residual_tolerance));
+      return finish(Status::kConverged, "converged: residual " + sci(res.max) +
+                                            " <= " + sci(options.residual_tolerance));
     }
     if (pass >= options.max_refinements) {
       return finish(Status::kMaxIterations,
-                    "residual " + std::to_string(res.max) + " still above tolerance after " +
+                    "residual " + sci(res.max) + " still above tolerance after " +
                         std::to_string(pass) + " mesh refinements");
     }
     const std::vector<Eigen::VectorXd> refined = refine(current, res, options.residual_tolerance);
@@ -205,7 +215,7 @@ CollocationResult solve_collocation(const Mpbvp& problem, const MpbvpSolution& g
                     "refinement needs " + std::to_string(count_points(refined)) +
                         " mesh points, more than max_mesh_points = " +
                         std::to_string(options.max_mesh_points) + " (residual " +
-                        std::to_string(res.max) + ")");
+                        sci(res.max) + ")");
     }
     current = interpolate(current, F, refined);
     meshes = refined;

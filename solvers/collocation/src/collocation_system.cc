@@ -58,10 +58,10 @@ bool CollocationSystem::residual(const Eigen::VectorXd& z, Eigen::VectorXd& R, s
 
 bool CollocationSystem::jacobian(const Eigen::VectorXd& z, Eigen::VectorXd& R,
                                  Eigen::SparseMatrix<double>& J, std::string* error) {
-  Triplets triplets;
-  if (!evaluate(z, R, &triplets, error)) return false;
+  triplets_.clear();
+  if (!evaluate(z, R, &triplets_, error)) return false;
   J.resize(size_, size_);
-  J.setFromTriplets(triplets.begin(), triplets.end());
+  J.setFromTriplets(triplets_.begin(), triplets_.end());
   return true;
 }
 

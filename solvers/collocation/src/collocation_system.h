@@ -39,6 +39,9 @@ class CollocationSystem final : public NewtonSystem {
   std::vector<int> offset_;   // first unknown of each phase
   int p_offset_ = 0, boundary_offset_ = 0, size_ = 0;
   int rhs_evaluations_ = 0;
+  // Kept between Jacobians: its capacity (MBs on fine meshes) would
+  // otherwise be allocated and page-faulted in anew every Newton step.
+  std::vector<Eigen::Triplet<double>> triplets_;
 };
 
 }  // namespace libopt::collocation

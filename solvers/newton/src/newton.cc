@@ -81,18 +81,20 @@ NewtonSummary solve_newton(NewtonSystem& system, Eigen::VectorXd& z, const Newto
     s.correction_norm = norm_dz;
     log_if(options.log, LogLevel::kDebug,
            format("newton %3.0f  |F| %.3e  |dz| %.3e", it, s.residual_norm, norm_dz));
-    if (norm_dz <= options.tolerance) {
-      z += dz;
-      // Report the residual at the accepted point.
+    // Converged: take the last correction and report the residual there.
+    auto converge = [&](const Eigen::VectorXd& last) {
+      z += last;
       ++s.residual_evaluations;
       if (system.residual(z, F, &error) && F.allFinite()) {
-        s.residual_norm = F.cwiseAbs().maxCoeff(&worst);
-        s.worst_equation = static_cast<int>(worst);
+        Eigen::Index w;
+        s.residual_norm = F.cwiseAbs().maxCoeff(&w);
+        s.worst_equation = static_cast<int>(w);
       }
       s.status = Status::kConverged;
       s.message = "converged";
       return s;
-    }
+    };
+    if (norm_dz <= options.tolerance) return converge(dz);
     // Damping: predicted from the last step, grown towards 1.
     damping = std::min(1.0, 2.0 * damping);
     bool accepted = false;
@@ -104,6 +106,14 @@ NewtonSummary solve_newton(NewtonSystem& system, Eigen::VectorXd& z, const Newto
         const double norm_bar = scaled_norm(simplified, z);
         if (norm_bar <= (1.0 - damping / 4.0) * norm_dz || norm_bar <= options.tolerance) {
           z = z_trial;
+          // After a full step the simplified correction is the next Newton
+          // correction to first order (NLEQ-ERR's test): when it is below
+          // the tolerance, the iteration has converged without the cost of
+          // another Jacobian.
+          if (damping == 1.0 && norm_bar <= options.tolerance) {
+            s.correction_norm = norm_bar;
+            return converge(simplified);
+          }
           accepted = true;
           break;
         }
