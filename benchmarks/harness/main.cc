@@ -36,22 +36,24 @@ bool same_answer(const bench::Outcome& a, const bench::Outcome& b) {
          a.jacobian_evaluations == b.jacobian_evaluations;
 }
 
-// One warm-up run (caches, lazy initialisation, page faults), then
+// `warmup` untimed runs (caches, lazy initialisation, page faults), then
 // `repeat` timed runs.
-bench::Row measure(const bench::Case& c, int repeat) {
+bench::Row measure(const bench::Case& c, int warmup, int repeat) {
   bench::Row row;
   row.problem = c.problem;
   row.method = c.method;
   row.threads = c.threads;
   row.reference = c.reference;
-  const bench::Outcome warm = c.run();
+  std::vector<bench::Outcome> outcomes;
+  for (int i = 0; i < warmup; ++i) outcomes.push_back(c.run());
   std::vector<double> times;
   for (int i = 0; i < repeat; ++i) {
     const auto t0 = std::chrono::steady_clock::now();
-    row.outcome = c.run();
+    outcomes.push_back(c.run());
     times.push_back(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
-    row.identical_runs = row.identical_runs && same_answer(warm, row.outcome);
   }
+  row.outcome = outcomes.back();
+  for (const bench::Outcome& o : outcomes) row.identical_runs = row.identical_runs && same_answer(o, row.outcome);
   std::sort(times.begin(), times.end());
   row.time = {median_of_sorted(times), times.front(), times.back()};
   return row;
@@ -113,7 +115,7 @@ int main(int argc, char** argv) {
   std::vector<int> threads;
   std::vector<std::string> problems;
   std::string output = "bench-out";
-  app.add_flag("--quick", quick, "tiny configuration (smoke test): cheap cases, at most 2 timed runs");
+  app.add_flag("--quick", quick, "tiny configuration (smoke test): cheap cases, no warm-up, at most 2 timed runs");
   app.add_option("--threads", threads, "thread counts for multiple shooting (default 1..all cores)")
       ->delimiter(',')
       ->check(CLI::Range(1, 256));
@@ -122,6 +124,9 @@ int main(int argc, char** argv) {
   app.add_option("--output", output, "directory for results.json and results.csv");
   return driver::run_driver(app, argc, argv, [&]() -> int {
     if (threads.empty()) threads = all_core_counts();
+    // --quick is a smoke test, not a measurement: no warm-up, at most 2 runs
+    // (the test suite runs it under the sanitizers).
+    const int warmup = quick ? 0 : 1;
     if (quick) repeat = std::min(repeat, 2);
     const std::vector<bench::Case> cases = selected(bench::all_cases(threads, quick), problems);
     nlohmann::json rows = nlohmann::json::array();
@@ -130,7 +135,7 @@ int main(int argc, char** argv) {
     Comparisons comparisons;
     std::fputs(bench::markdown_header().c_str(), stdout);
     for (const bench::Case& c : cases) {
-      bench::Row row = measure(c, repeat);
+      bench::Row row = measure(c, warmup, repeat);
       comparisons.complete(row, c.key());
       std::fputs(bench::markdown_row(row).c_str(), stdout);
       std::fflush(stdout);
@@ -142,7 +147,7 @@ int main(int argc, char** argv) {
     }
     driver::OutputFiles files(output);
     files.add_json("results.json", {{"repeat", repeat},
-                                    {"warmup_runs", 1},
+                                    {"warmup_runs", warmup},
                                     {"quick", quick},
                                     {"hardware_threads", std::thread::hardware_concurrency()},
                                     {"results", rows}});

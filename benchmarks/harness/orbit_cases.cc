@@ -39,9 +39,9 @@ double final_radius(const DirectResult& r) {
   return x(0, x.cols() - 1);
 }
 
-CollocationResult collocate(const IndirectMpbvp& bvp, const MpbvpSolution& guess) {
+CollocationResult collocate(const IndirectMpbvp& bvp, const MpbvpSolution& guess, double tolerance) {
   CollocationOptions o;
-  o.residual_tolerance = 1e-8;  // as the orbit_raising driver
+  o.residual_tolerance = tolerance;
   return solve_collocation(bvp, guess, o);
 }
 
@@ -50,9 +50,9 @@ DirectResult transcribe(const IndirectMpbvp& bvp) {
   return solve_direct(bvp.problem(), &guess, DirectOptions());
 }
 
-Outcome collocation() {
+Outcome collocation(double tolerance) {
   IndirectMpbvp bvp(orbit_raising::make_problem());
-  const CollocationResult r = collocate(bvp, cold_guess(bvp));
+  const CollocationResult r = collocate(bvp, cold_guess(bvp), tolerance);
   return outcome_of(r, final_radius(bvp, r.solution));
 }
 
@@ -64,12 +64,12 @@ Outcome direct() {
 
 // Ipopt from the cold start, then collocation from its costate estimates
 // (to_indirect_guess), as vls_ascent --method direct+indirect does.
-Outcome direct_then_indirect() {
+Outcome direct_then_indirect(double tolerance) {
   IndirectMpbvp bvp(orbit_raising::make_problem());
   const DirectResult d = transcribe(bvp);
   const Outcome first = outcome_of(d, d.phases.empty() ? 0.0 : final_radius(d));
   if (!first.converged) return first;
-  const CollocationResult r = collocate(bvp, to_indirect_guess(bvp, d));
+  const CollocationResult r = collocate(bvp, to_indirect_guess(bvp, d), tolerance);
   return handoff(first, outcome_of(r, final_radius(bvp, r.solution)));
 }
 
@@ -85,12 +85,14 @@ Outcome shooting(int threads, int segments) {
 }  // namespace
 
 std::vector<Case> orbit_cases(const std::vector<int>& threads, bool quick) {
-  // Fewer segments keep --quick quick; 16 is the driver's default.
+  // The orbit_raising driver's defect tolerance and segments (1e-8, 16);
+  // --quick needs a third of the mesh points and a quarter of the segments.
+  const double tolerance = quick ? 1e-6 : 1e-8;
   const int segments = quick ? 4 : 16;
   std::vector<Case> cases = {
-      {kProblem, "collocation", 1, kReference, collocation},
+      {kProblem, "collocation", 1, kReference, [=]() { return collocation(tolerance); }},
       {kProblem, "direct", 1, kReference, direct},
-      {kProblem, "direct+indirect", 1, kReference, direct_then_indirect},
+      {kProblem, "direct+indirect", 1, kReference, [=]() { return direct_then_indirect(tolerance); }},
   };
   for (int t : threads)
     cases.push_back({kProblem, "shooting", t, kReference, [=]() { return shooting(t, segments); }});
