@@ -1,6 +1,6 @@
 // libopt_bench: which method wins on which problem, whether the methods
 // agree, and how the toolkit's speed moves over time. Every case runs once
-// to warm up, then --repeat times; the table gives the median, min and max
+// to warm up (not with --quick), then --repeat times; the table gives the median, min and max
 // wall time, iterations, evaluation counts, objective, its agreement with
 // the problem's reference method and the residual, and the speed-up and
 // efficiency of each thread count against one thread measured in the same
@@ -60,14 +60,18 @@ bench::Row measure(const bench::Case& c, int warmup, int repeat) {
 }
 
 // Speed-ups against the 1-thread row, agreement against the reference row,
-// from the rows measured so far (a problem's reference comes first).
+// from the rows measured so far (a problem's reference comes first). A
+// multi-threaded row must also give the 1-thread row's answer exactly
+// (shooting's guarantee), else it is not identical_runs.
 class Comparisons {
  public:
   void complete(bench::Row& row, const std::string& key) {
-    if (row.threads == 1) one_thread_[key] = row.time.median_s;
+    if (row.threads == 1) one_thread_.insert({key, row});
     const auto base = one_thread_.find(key);
-    row.speedup = base != one_thread_.end() ? base->second / row.time.median_s : NAN;
+    row.speedup = base != one_thread_.end() ? base->second.time.median_s / row.time.median_s : NAN;
     row.efficiency = row.speedup / row.threads;
+    if (base != one_thread_.end())
+      row.identical_runs = row.identical_runs && same_answer(base->second.outcome, row.outcome);
     if (key == row.reference && row.outcome.converged && !reference_.count(key))
       reference_[key] = row.outcome.objective;
     const auto ref = reference_.find(row.reference);
@@ -77,7 +81,8 @@ class Comparisons {
   }
 
  private:
-  std::map<std::string, double> one_thread_, reference_;
+  std::map<std::string, bench::Row> one_thread_;
+  std::map<std::string, double> reference_;
 };
 
 // The cases of the named problems (all when none is named). An unknown
@@ -124,6 +129,9 @@ int main(int argc, char** argv) {
   app.add_option("--output", output, "directory for results.json and results.csv");
   return driver::run_driver(app, argc, argv, [&]() -> int {
     if (threads.empty()) threads = all_core_counts();
+    // Ascending, so the 1-thread row a speed-up is measured against comes first.
+    std::sort(threads.begin(), threads.end());
+    threads.erase(std::unique(threads.begin(), threads.end()), threads.end());
     // --quick is a smoke test, not a measurement: no warm-up, at most 2 runs
     // (the test suite runs it under the sanitizers).
     const int warmup = quick ? 0 : 1;
@@ -141,7 +149,8 @@ int main(int argc, char** argv) {
       std::fflush(stdout);
       if (!row.outcome.converged)
         failures << c.key() << " (" << c.threads << " threads): " << row.outcome.message << "\n";
-      if (!row.identical_runs) failures << c.key() << " (" << c.threads << " threads): runs differ\n";
+      if (!row.identical_runs)
+        failures << c.key() << " (" << c.threads << " threads): runs differ (from each other or from 1 thread)\n";
       rows.push_back(bench::json_row(row));
       csv += bench::csv_row(row);
     }

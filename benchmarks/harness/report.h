@@ -19,7 +19,7 @@ struct Row {
   int threads = 1;
   Timing time;
   Outcome outcome;         // of the last timed run
-  bool identical_runs = true;  // every run gave the same iterations, counts, objective
+  bool identical_runs = true;  // every run (and the 1-thread row) gave the same answer
   // NaN where not applicable (null in JSON, empty in CSV, "–" in the table).
   double speedup = 0.0, efficiency = 0.0;  // against 1 thread of the same problem/method
   double agreement = 0.0;                  // |J − J_ref| / |J_ref|
