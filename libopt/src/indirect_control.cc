@@ -108,13 +108,6 @@ NewtonResult projected_newton(HamiltonianInU& ham, const Box& box, Eigen::Vector
       }
       for (int a = 0; a < nf; ++a) d(free[a]) = df(a);
     }
-    // A Newton step below the tolerance: take it without evaluating H
-    // there (the derivatives at u serve; they differ by O(step)).
-    if (newton_step && d.cwiseAbs().maxCoeff() <= options.step_tolerance * (1.0 + u.cwiseAbs().maxCoeff())) {
-      for (int i = 0; i < m; ++i) u(i) = box.clamp(i, u(i) + d(i));
-      r.converged = true;
-      break;
-    }
     // Step with projection and backtracking on H.
     double alpha = 1.0;
     Eigen::VectorXd u_new = u;
