@@ -1,6 +1,8 @@
 // Generation of the MPBVP of the minimum principle (see indirect.h).
 #include "libopt/indirect.h"
 
+#include <array>
+
 #include <cmath>
 #include <stdexcept>
 
@@ -56,12 +58,18 @@ double IndirectMpbvp::scaled_event_time(int event, const Eigen::VectorXd& P) con
 bool IndirectMpbvp::rhs(int k, double tau, const Eigen::Ref<const Eigen::VectorXd>& y,
                         const Eigen::VectorXd& P, Eigen::VectorXd& F, Eigen::MatrixXd* dF_dy,
                         Eigen::MatrixXd* dF_dp, std::string* error) const {
+  // The hot path of every back-end: small matrices have a fixed maximum
+  // size (stack) and the phase evaluation is per-thread scratch, so a call
+  // allocates only what the control solution returns.
+  using SmallMat = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, kMaxPhaseVariables,
+                                 kMaxPhaseVariables>;
   const ScaledPhase& sp = phases_[k];
   const int n = sp.num_states(), m = sp.num_controls();
-  const int np = static_cast<int>(problem_.parameters().size());
   const double ta = scaled_event_time(k, P), tb = scaled_event_time(k + 1, P);
   const double dt = tb - ta, t = ta + tau * dt;
-  const Eigen::VectorXd x = y.head(n), lambda = y.tail(n);
+  thread_local Eigen::VectorXd x, lambda;
+  x = y.head(n);
+  lambda = y.tail(n);
 
   const ControlSolution c = solve_control(k, t, x, lambda);
   if (!c.ok) {
@@ -69,10 +77,10 @@ bool IndirectMpbvp::rhs(int k, double tau, const Eigen::Ref<const Eigen::VectorX
     return false;
   }
   const bool derivatives = dF_dy || dF_dp;
-  PhaseWeights weights;
+  thread_local PhaseWeights weights;
   weights.running_cost = 1.0;
   weights.dynamics = lambda;
-  PhaseEvaluation e;
+  thread_local PhaseEvaluation e;
   sp.evaluate(t, x, c.u, derivatives ? DerivativeOrder::kSecond : DerivativeOrder::kFirst,
               PhaseVariables::kAll, &weights, &e);
   if (!e.finite) {
@@ -80,11 +88,16 @@ bool IndirectMpbvp::rhs(int k, double tau, const Eigen::Ref<const Eigen::VectorX
                         ": dynamics or running cost returned NaN/Inf";
     return false;
   }
-  // Columns of w: x [0, n), u [n, n+m), t [n+m], p.
-  const Eigen::RowVectorXd Hw = e.dL + lambda.transpose() * e.df;
+  // Columns of w: x [0, n), u [n, n+m), t [n+m], p. H_x = L_x + λᵀ f_x.
+  Vec<double> Hx(n);
+  for (int j = 0; j < n; ++j) {
+    double v = e.dL(j);
+    for (int i = 0; i < n; ++i) v += lambda(i) * e.df(i, j);
+    Hx(j) = v;
+  }
   F.resize(2 * n);
   F.head(n) = dt * e.f;
-  F.tail(n) = -dt * Hw.head(n).transpose();
+  F.tail(n) = -dt * Hx;
   if (!derivatives) return true;
 
   const Eigen::MatrixXd& S = e.hessian;  // ∂²H̃/∂w²
@@ -92,14 +105,17 @@ bool IndirectMpbvp::rhs(int k, double tau, const Eigen::Ref<const Eigen::VectorX
   const auto fu = e.df.middleCols(n, m);
   const auto ft = e.df.col(n + m);
   // du*/dz for z = (x, λ, t): −H_uu⁻¹ [H_ux, f_uᵀ, H_ut] on free controls.
-  Eigen::MatrixXd Ux = Eigen::MatrixXd::Zero(m, n), Ul = Eigen::MatrixXd::Zero(m, n);
-  Eigen::VectorXd Ut = Eigen::VectorXd::Zero(m);
-  std::vector<int> free;
+  SmallMat Ux = SmallMat::Zero(m, n), Ul = SmallMat::Zero(m, n);
+  Vec<double> Ut = Vec<double>::Zero(m);
+  std::array<int, kMaxPhaseVariables> free{};
+  int nf = 0;
   for (int i = 0; i < m; ++i)
-    if (!c.at_bound[i]) free.push_back(i);
-  if (!free.empty()) {
-    const int nf = static_cast<int>(free.size());
-    Eigen::MatrixXd Huu(nf, nf), rhs_mat(nf, 2 * n + 1);
+    if (!c.at_bound[i]) free[nf++] = i;
+  if (nf > 0) {
+    SmallMat Huu(nf, nf);
+    Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, kMaxPhaseVariables,
+                  2 * kMaxPhaseVariables + 1>
+        rhs_mat(nf, 2 * n + 1);
     for (int a = 0; a < nf; ++a) {
       const int ia = n + free[a];
       for (int b = 0; b < nf; ++b) Huu(a, b) = S(ia, n + free[b]);
@@ -107,7 +123,8 @@ bool IndirectMpbvp::rhs(int k, double tau, const Eigen::Ref<const Eigen::VectorX
       rhs_mat.block(a, n, 1, n) = fu.col(free[a]).transpose();
       rhs_mat(a, 2 * n) = S(ia, n + m);
     }
-    const Eigen::MatrixXd sol = -Eigen::LLT<Eigen::MatrixXd>(Huu).solve(rhs_mat);
+    const Eigen::LLT<SmallMat> llt(Huu);
+    const decltype(rhs_mat) sol = -llt.solve(rhs_mat);
     for (int a = 0; a < nf; ++a) {
       Ux.row(free[a]) = sol.block(a, 0, 1, n);
       Ul.row(free[a]) = sol.block(a, n, 1, n);
@@ -119,23 +136,25 @@ bool IndirectMpbvp::rhs(int k, double tau, const Eigen::Ref<const Eigen::VectorX
   const auto Sxt = S.block(0, n + m, n, 1);
   if (dF_dy) {
     dF_dy->resize(2 * n, 2 * n);
-    dF_dy->topLeftCorner(n, n) = dt * (fx + fu * Ux);
-    dF_dy->topRightCorner(n, n) = dt * (fu * Ul);
-    dF_dy->bottomLeftCorner(n, n) = -dt * (Sxx + Sxu * Ux);
-    dF_dy->bottomRightCorner(n, n) = -dt * (fx.transpose() + Sxu * Ul);
+    dF_dy->topLeftCorner(n, n).noalias() = dt * fx;
+    dF_dy->topLeftCorner(n, n).noalias() += dt * (fu * Ux);
+    dF_dy->topRightCorner(n, n).noalias() = dt * (fu * Ul);
+    dF_dy->bottomLeftCorner(n, n).noalias() = -dt * Sxx;
+    dF_dy->bottomLeftCorner(n, n).noalias() -= dt * (Sxu * Ux);
+    dF_dy->bottomRightCorner(n, n).noalias() = -dt * fx.transpose();
+    dF_dy->bottomRightCorner(n, n).noalias() -= dt * (Sxu * Ul);
   }
   if (dF_dp) {
     dF_dp->setZero(2 * n, num_parameters_);
     // G = F/dt and its total time derivative G_t.
-    Eigen::VectorXd G(2 * n), Gt(2 * n);
+    Eigen::Matrix<double, Eigen::Dynamic, 1, 0, 2 * kMaxPhaseVariables, 1> G(2 * n), Gt(2 * n);
     G.head(n) = e.f;
-    G.tail(n) = -Hw.head(n).transpose();
+    G.tail(n) = -Hx;
     Gt.head(n) = ft + fu * Ut;
     Gt.tail(n) = -(Sxt + Sxu * Ut);
     if (time_index_[k] >= 0) dF_dp->col(time_index_[k]) += -G + dt * (1.0 - tau) * Gt;
     if (time_index_[k + 1] >= 0) dF_dp->col(time_index_[k + 1]) += G + dt * tau * Gt;
   }
-  (void)np;
   return true;
 }
 

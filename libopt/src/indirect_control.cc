@@ -2,6 +2,7 @@
 // the admissible box, by projected Newton from the user's closed-form
 // guess (or a neutral start), with a search over the circle for angle
 // controls when Newton fails or ends at a non-minimum.
+#include <array>
 #include <cmath>
 #include <limits>
 
@@ -15,17 +16,23 @@ namespace {
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
 
+// The solve runs at every collocation point: its vectors and matrices have
+// a fixed maximum size and live on the stack (no allocation per step).
+using SmallVec = Vec<double>;
+using SmallMat = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, kMaxPhaseVariables,
+                               kMaxPhaseVariables>;
+
 struct Box {
-  Eigen::VectorXd lo, hi;
+  SmallVec lo, hi;
   double clamp(int i, double v) const { return std::min(std::max(v, lo(i)), hi(i)); }
 };
 
 struct NewtonResult {
   bool converged = false;
-  Eigen::VectorXd u;
+  SmallVec u;
   double H = kInf;
-  Eigen::MatrixXd Huu;
-  std::vector<bool> at_bound;
+  SmallMat Huu;
+  std::array<bool, kMaxPhaseVariables> at_bound{};
   int iterations = 0;
   double min_eig = 0.0;
   bool not_finite = false;  // H could not be evaluated at the start point
@@ -35,22 +42,27 @@ class HamiltonianInU {
  public:
   HamiltonianInU(const ScaledPhase& phase, double t, const Eigen::VectorXd& x,
                  const Eigen::VectorXd& lambda)
-      : phase_(phase), t_(t), x_(x) {
+      : phase_(phase), t_(t), x_(x), lambda_(lambda) {
     weights_.running_cost = 1.0;
     weights_.dynamics = lambda;
-    lambda_ = lambda;
   }
   // H̃, ∂H̃/∂u, ∂²H̃/∂u² at u; false if not finite.
-  bool eval(const Eigen::VectorXd& u, double* H, Eigen::VectorXd* g, Eigen::MatrixXd* h) {
+  bool eval(const SmallVec& u, double* H, SmallVec* g, SmallMat* h) {
     phase_.evaluate(t_, x_, u, DerivativeOrder::kSecond, PhaseVariables::kControls, &weights_,
                     &e_);
     if (!e_.finite) return false;
     *H = e_.L + lambda_.dot(e_.f);
-    *g = (e_.dL + lambda_.transpose() * e_.df).transpose();
+    const Eigen::Index m = u.size();
+    g->resize(m);
+    for (Eigen::Index j = 0; j < m; ++j) {
+      double gj = e_.dL(j);
+      for (Eigen::Index i = 0; i < lambda_.size(); ++i) gj += lambda_(i) * e_.df(i, j);
+      (*g)(j) = gj;
+    }
     *h = e_.hessian;
     return std::isfinite(*H);
   }
-  bool value(const Eigen::VectorXd& u, double* H) {
+  bool value(const SmallVec& u, double* H) {
     phase_.evaluate(t_, x_, u, DerivativeOrder::kValue, PhaseVariables::kControls, nullptr, &e_);
     *H = e_.L + lambda_.dot(e_.f);
     return std::isfinite(*H);
@@ -59,45 +71,55 @@ class HamiltonianInU {
  private:
   const ScaledPhase& phase_;
   double t_;
-  Eigen::VectorXd x_, lambda_;
-  PhaseWeights weights_;
-  PhaseEvaluation e_;
+  const Eigen::VectorXd& x_;
+  const Eigen::VectorXd& lambda_;
+  // Per-thread scratch: keeps its storage from one solve to the next.
+  static thread_local PhaseWeights weights_;
+  static thread_local PhaseEvaluation e_;
 };
 
-NewtonResult projected_newton(HamiltonianInU& ham, const Box& box, Eigen::VectorXd u,
+thread_local PhaseWeights HamiltonianInU::weights_;
+thread_local PhaseEvaluation HamiltonianInU::e_;
+
+// Smallest eigenvalue of the symmetric `h` (closed form for one control).
+double min_eigenvalue(const SmallMat& h) {
+  if (h.rows() == 1) return h(0, 0);
+  return Eigen::SelfAdjointEigenSolver<SmallMat>(h, Eigen::EigenvaluesOnly).eigenvalues().minCoeff();
+}
+
+NewtonResult projected_newton(HamiltonianInU& ham, const Box& box, SmallVec u,
                               const ControlSolveOptions& options) {
   const int m = static_cast<int>(u.size());
   NewtonResult r;
   for (int i = 0; i < m; ++i) u(i) = box.clamp(i, u(i));
-  Eigen::VectorXd g;
-  Eigen::MatrixXd h;
+  SmallVec g;
+  SmallMat h;
   double H;
   if (!ham.eval(u, &H, &g, &h)) {
     r.u = u;
     r.not_finite = true;
     return r;
   }
+  std::array<int, kMaxPhaseVariables> free{};
   for (int it = 0; it < options.max_iterations; ++it) {
     r.iterations = it + 1;
     // Active set: at a bound with the gradient pushing outwards.
-    std::vector<int> free;
-    std::vector<bool> active(m, false);
+    int nf = 0;
     for (int i = 0; i < m; ++i) {
-      active[i] = (u(i) <= box.lo(i) && g(i) > 0) || (u(i) >= box.hi(i) && g(i) < 0);
-      if (!active[i]) free.push_back(i);
+      const bool active = (u(i) <= box.lo(i) && g(i) > 0) || (u(i) >= box.hi(i) && g(i) < 0);
+      if (!active) free[nf++] = i;
     }
-    const int nf = static_cast<int>(free.size());
-    Eigen::VectorXd d = Eigen::VectorXd::Zero(m);
+    SmallVec d = SmallVec::Zero(m);
     bool newton_step = true;
     if (nf > 0) {
-      Eigen::MatrixXd hf(nf, nf);
-      Eigen::VectorXd gf(nf);
+      SmallMat hf(nf, nf);
+      SmallVec gf(nf);
       for (int a = 0; a < nf; ++a) {
         gf(a) = g(free[a]);
         for (int b = 0; b < nf; ++b) hf(a, b) = h(free[a], free[b]);
       }
-      Eigen::LLT<Eigen::MatrixXd> llt(hf);
-      Eigen::VectorXd df;
+      Eigen::LLT<SmallMat> llt(hf);
+      SmallVec df;
       if (llt.info() == Eigen::Success) {
         df = -llt.solve(gf);
       } else {
@@ -110,10 +132,10 @@ NewtonResult projected_newton(HamiltonianInU& ham, const Box& box, Eigen::Vector
     }
     // Step with projection and backtracking on H.
     double alpha = 1.0;
-    Eigen::VectorXd u_new = u;
+    SmallVec u_new = u;
     double H_new = kInf;
-    Eigen::VectorXd g_new;
-    Eigen::MatrixXd h_new;
+    SmallVec g_new;
+    SmallMat h_new;
     bool accepted = false;
     for (int ls = 0; ls < 40; ++ls, alpha *= 0.5) {
       for (int i = 0; i < m; ++i) u_new(i) = box.clamp(i, u(i) + alpha * d(i));
@@ -144,20 +166,17 @@ NewtonResult projected_newton(HamiltonianInU& ham, const Box& box, Eigen::Vector
   r.u = u;
   r.H = H;
   r.Huu = h;
-  r.at_bound.assign(m, false);
-  std::vector<int> free;
+  int nf = 0;
   for (int i = 0; i < m; ++i) {
     r.at_bound[i] = (u(i) <= box.lo(i) && g(i) >= 0) || (u(i) >= box.hi(i) && g(i) <= 0);
-    if (!r.at_bound[i]) free.push_back(i);
+    if (!r.at_bound[i]) free[nf++] = i;
   }
   r.min_eig = kInf;
-  if (!free.empty()) {
-    Eigen::MatrixXd hf(free.size(), free.size());
-    for (size_t a = 0; a < free.size(); ++a)
-      for (size_t b = 0; b < free.size(); ++b) hf(a, b) = h(free[a], free[b]);
-    r.min_eig = Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd>(hf, Eigen::EigenvaluesOnly)
-                    .eigenvalues()
-                    .minCoeff();
+  if (nf > 0) {
+    SmallMat hf(nf, nf);
+    for (int a = 0; a < nf; ++a)
+      for (int b = 0; b < nf; ++b) hf(a, b) = h(free[a], free[b]);
+    r.min_eig = min_eigenvalue(hf);
   }
   return r;
 }
@@ -177,8 +196,8 @@ ControlSolution IndirectMpbvp::solve_control(int phase, double t, const Eigen::V
     ham.value(out.u, &out.H);
     return out;
   }
-  Box box{po.control_lower.size() ? po.control_lower : Eigen::VectorXd::Constant(m, -kInf),
-          po.control_upper.size() ? po.control_upper : Eigen::VectorXd::Constant(m, kInf)};
+  Box box{po.control_lower.size() ? SmallVec(po.control_lower) : SmallVec::Constant(m, -kInf),
+          po.control_upper.size() ? SmallVec(po.control_upper) : SmallVec::Constant(m, kInf)};
   // Start point: the user's closed form (physical arguments), else the
   // middle of the box, else 0 (or the finite bound).
   Eigen::VectorXd u0(m);
@@ -205,7 +224,7 @@ ControlSolution IndirectMpbvp::solve_control(int phase, double t, const Eigen::V
       if (!po.angle_controls[i]) continue;
       has_angle = true;
       const int K = std::max(4, options_.control.circle_samples);
-      Eigen::VectorXd u = best.u.size() ? best.u : u0;
+      SmallVec u = best.u.size() ? best.u : SmallVec(u0);
       double best_h = kInf, best_angle = u(i);
       for (int s = 0; s < K; ++s) {
         u(i) = -M_PI + 2.0 * M_PI * s / K;
@@ -224,7 +243,7 @@ ControlSolution IndirectMpbvp::solve_control(int phase, double t, const Eigen::V
   out.u = best.u;
   out.H = best.H;
   out.Huu = best.Huu;
-  out.at_bound = best.at_bound;
+  out.at_bound.assign(best.at_bound.begin(), best.at_bound.begin() + m);
   out.iterations = best.iterations;
   if (best.not_finite) {
     out.error = "dynamics or running cost returned NaN/Inf (in the control solve)";

@@ -24,31 +24,40 @@ void ScaledPhase::evaluate(double t, const Eigen::Ref<const Eigen::VectorXd>& x,
                            const Eigen::Ref<const Eigen::VectorXd>& u, DerivativeOrder order,
                            PhaseVariables vars, const PhaseWeights* weights,
                            PhaseEvaluation* out) const {
-  const Eigen::VectorXd xp = x.cwiseProduct(D_);
-  PhaseWeights physical;
-  if (weights && order == DerivativeOrder::kSecond) {
-    // S̃ = w_L L̃ + w_fᵀ f̃ + w_gᵀ g̃ equals S with these physical weights.
+  // Called at every collocation point and in every step of the control
+  // solve: the scratch vectors live on the stack (fixed maximum size) and
+  // the scaling is applied in place, so that nothing is allocated here.
+  const Vec<double> xp = x.cwiseProduct(D_);
+  // S̃ = w_L L̃ + w_fᵀ f̃ + w_gᵀ g̃ equals S with these physical weights
+  // (reused per thread: their vectors keep their storage).
+  thread_local PhaseWeights physical;
+  const bool weighted = weights && order == DerivativeOrder::kSecond;
+  if (weighted) {
     physical.running_cost = weights->running_cost * T_ / J_;
-    if (weights->dynamics.size()) physical.dynamics = T_ * weights->dynamics.cwiseQuotient(D_);
+    physical.dynamics.resize(weights->dynamics.size());
+    for (Eigen::Index i = 0; i < weights->dynamics.size(); ++i)
+      physical.dynamics(i) = T_ * weights->dynamics(i) / D_(i);
     physical.path_constraints = weights->path_constraints;
   }
-  model_->evaluate(T_ * t, xp, u, p_, order, vars, weights ? &physical : nullptr, out);
-  const Eigen::ArrayXd fscale = T_ / D_.array();
-  out->f.array() *= fscale;
+  model_->evaluate(T_ * t, xp, u, p_, order, vars, weighted ? &physical : nullptr, out);
+  for (int i = 0; i < n_; ++i) out->f(i) *= T_ / D_(i);
   out->L *= T_ / J_;
   if (order == DerivativeOrder::kValue) return;
-  // Chain factors of the derivative columns.
+  // Chain factors of the derivative columns: x̃ → D, t̃ → T.
   const int nv = static_cast<int>(out->df.cols());
-  Eigen::ArrayXd c = Eigen::ArrayXd::Ones(nv);
+  Vec<double> c = Vec<double>::Ones(nv);
   if (vars == PhaseVariables::kAll) {
-    c.head(n_) = D_.array();
+    c.head(n_) = D_;
     c(n_ + m_) = T_;
   }
-  out->df = (fscale.matrix().asDiagonal() * out->df) * c.matrix().asDiagonal();
-  out->dL = (T_ / J_) * (out->dL.array() * c.transpose()).matrix();
-  out->dg = out->dg * c.matrix().asDiagonal();
+  for (int j = 0; j < nv; ++j) {
+    for (int i = 0; i < n_; ++i) out->df(i, j) *= T_ / D_(i) * c(j);
+    out->dL(j) *= T_ / J_ * c(j);
+    for (Eigen::Index i = 0; i < out->dg.rows(); ++i) out->dg(i, j) *= c(j);
+  }
   if (order == DerivativeOrder::kSecond) {
-    out->hessian = c.matrix().asDiagonal() * out->hessian * c.matrix().asDiagonal();
+    for (int j = 0; j < nv; ++j)
+      for (int i = 0; i < nv; ++i) out->hessian(i, j) *= c(i) * c(j);
   }
 }
 

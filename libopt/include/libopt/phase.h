@@ -283,7 +283,7 @@ class PhaseAdapter final : public PhaseModel {
     out->dL.resize(nv);
     out->g.resize(ng);
     out->dg.resize(ng, nv);
-    Eigen::Matrix<double, 1, Eigen::Dynamic> row(nv);
+    Eigen::Matrix<double, 1, Eigen::Dynamic, Eigen::RowMajor, 1, kMaxPhaseVariables> row(nv);
     for (int i = 0; i < n; ++i) {
       out->f(i) = internal::ad_value(f(i));
       internal::ad_gradient(f(i), nv, row.data());
