@@ -130,6 +130,15 @@ NewtonResult projected_newton(HamiltonianInU& ham, const Box& box, SmallVec u,
       }
       for (int a = 0; a < nf; ++a) d(free[a]) = df(a);
     }
+    // A Newton step negligible relative to u itself: take it without
+    // evaluating H there (the derivatives at u serve). The test is relative
+    // on purpose: controls near zero (e.g. a regulator's at the end of its
+    // horizon) must keep every digit.
+    if (newton_step && d.cwiseAbs().maxCoeff() <= options.step_tolerance * u.cwiseAbs().maxCoeff()) {
+      for (int i = 0; i < m; ++i) u(i) = box.clamp(i, u(i) + d(i));
+      r.converged = true;
+      break;
+    }
     // Step with projection and backtracking on H.
     double alpha = 1.0;
     SmallVec u_new = u;
