@@ -232,6 +232,7 @@ IpoptRun run_ipopt(const Transcription& nlp, const Eigen::VectorXd& start,
   opt->SetIntegerValue("max_iter", options.max_iterations);
   opt->SetStringValue("hessian_approximation", options.exact_hessian ? "exact" : "limited-memory");
   opt->SetStringValue("mu_strategy", "adaptive");
+  opt->SetIntegerValue("mumps_mem_percent", 100);
   std::istringstream no_options_file;
   Ipopt::ApplicationReturnStatus status = app->Initialize(no_options_file);
   if (status != Ipopt::Solve_Succeeded) {
