@@ -231,6 +231,14 @@ DirectResult solve_direct_ascent(const Configuration& c, const SolveOptions& o, 
   const std::vector<StateGuess> guess = vls::initial_state_guess(c, ocp, o.guess_nodes);
   DirectOptions d;
   d.nodes = 21;
+  if (o.problem.max_dynamic_pressure_pa > 0) {
+    // With a dynamic-pressure cap the optimum has a state-constrained arc
+    // whose corners the error estimate resolves only slowly: refinement
+    // would run on to the node limit for minutes. Solve on a fixed, finer
+    // mesh instead; the re-simulation of the control judges the accuracy.
+    d.nodes = 41;
+    d.mesh_refinement = false;
+  }
   const DirectResult r = solve_direct(ocp, &guess, d);
   count(r.summary.constraint_evaluations, r.summary.jacobian_evaluations);
   say(o, "direct transcription: " + r.summary.brief_report());
