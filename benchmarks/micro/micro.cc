@@ -17,48 +17,36 @@ struct VlsPoint {
   PhaseWeights w{1.0, (Eigen::VectorXd(5) << -2e-3, 0.0, -0.9, -1.3, 2e-4).finished(), {}};
 };
 
-void VlsDynamicsValue(benchmark::State& state) {
+// One evaluation of the VLS stage-1 phase at a mid-flight point.
+void evaluate_vls_phase(benchmark::State& state, DerivativeOrder order, PhaseVariables vars) {
   VlsPoint p;
   PhaseEvaluation e;
+  const PhaseWeights* w = order == DerivativeOrder::kSecond ? &p.w : nullptr;
   for (auto _ : state) {
-    p.ocp.phase(0).evaluate(30.0, p.x, p.u, Eigen::VectorXd(), DerivativeOrder::kValue,
-                            PhaseVariables::kAll, nullptr, &e);
+    p.ocp.phase(0).evaluate(30.0, p.x, p.u, Eigen::VectorXd(), order, vars, w, &e);
     benchmark::DoNotOptimize(e.f.data());
+    benchmark::DoNotOptimize(e.hessian.data());
   }
+}
+
+void VlsDynamicsValue(benchmark::State& state) {
+  evaluate_vls_phase(state, DerivativeOrder::kValue, PhaseVariables::kAll);
 }
 BENCHMARK(VlsDynamicsValue);
 
 void VlsJacobianBlock(benchmark::State& state) {
-  VlsPoint p;
-  PhaseEvaluation e;
-  for (auto _ : state) {
-    p.ocp.phase(0).evaluate(30.0, p.x, p.u, Eigen::VectorXd(), DerivativeOrder::kFirst,
-                            PhaseVariables::kAll, nullptr, &e);
-    benchmark::DoNotOptimize(e.df.data());
-  }
+  evaluate_vls_phase(state, DerivativeOrder::kFirst, PhaseVariables::kAll);
 }
 BENCHMARK(VlsJacobianBlock);
 
 void VlsHessianBlock(benchmark::State& state) {
-  VlsPoint p;
-  PhaseEvaluation e;
-  for (auto _ : state) {
-    p.ocp.phase(0).evaluate(30.0, p.x, p.u, Eigen::VectorXd(), DerivativeOrder::kSecond,
-                            PhaseVariables::kAll, &p.w, &e);
-    benchmark::DoNotOptimize(e.hessian.data());
-  }
+  evaluate_vls_phase(state, DerivativeOrder::kSecond, PhaseVariables::kAll);
 }
 BENCHMARK(VlsHessianBlock);
 
 // One step of the control solve: H̃ and its first two derivatives in u only.
 void VlsControlHessian(benchmark::State& state) {
-  VlsPoint p;
-  PhaseEvaluation e;
-  for (auto _ : state) {
-    p.ocp.phase(0).evaluate(30.0, p.x, p.u, Eigen::VectorXd(), DerivativeOrder::kSecond,
-                            PhaseVariables::kControls, &p.w, &e);
-    benchmark::DoNotOptimize(e.hessian.data());
-  }
+  evaluate_vls_phase(state, DerivativeOrder::kSecond, PhaseVariables::kControls);
 }
 BENCHMARK(VlsControlHessian);
 
@@ -74,7 +62,10 @@ void VlsControlSolve(benchmark::State& state) {
 }
 BENCHMARK(VlsControlSolve);
 
-void VlsMpbvpRhsWithJacobians(benchmark::State& state) {
+// One right-hand side of the generated MPBVP in stage 1, with or without
+// its Jacobians (without: the residual-only evaluation of line searches and
+// defect estimates, i.e. the control solve plus one value of the dynamics).
+void vls_mpbvp_rhs(benchmark::State& state, bool jacobians) {
   VlsPoint p;
   IndirectMpbvp bvp(p.ocp);
   Eigen::VectorXd y(10);
@@ -87,30 +78,15 @@ void VlsMpbvpRhsWithJacobians(benchmark::State& state) {
   Eigen::MatrixXd J, Jp;
   std::string error;
   for (auto _ : state) {
-    bvp.rhs(0, 0.5, y, P, F, &J, &Jp, &error);
-    benchmark::DoNotOptimize(J.data());
-  }
-}
-BENCHMARK(VlsMpbvpRhsWithJacobians);
-
-// The residual-only evaluation (line searches, defect estimates): the
-// control solve plus one value of the augmented dynamics.
-void VlsMpbvpRhsValue(benchmark::State& state) {
-  VlsPoint p;
-  IndirectMpbvp bvp(p.ocp);
-  Eigen::VectorXd y(10);
-  y << p.x.cwiseQuotient(p.ocp.state_scale(0)), -1.0, 0.0, -1.0, -1.0, 0.0;
-  Eigen::VectorXd P = Eigen::VectorXd::Zero(bvp.num_parameters());
-  P(0) = 0.63;
-  P(1) = 1.25;
-  P(2) = 3.2;
-  Eigen::VectorXd F;
-  std::string error;
-  for (auto _ : state) {
-    bvp.rhs(0, 0.5, y, P, F, nullptr, nullptr, &error);
+    bvp.rhs(0, 0.5, y, P, F, jacobians ? &J : nullptr, jacobians ? &Jp : nullptr, &error);
     benchmark::DoNotOptimize(F.data());
   }
 }
+
+void VlsMpbvpRhsWithJacobians(benchmark::State& state) { vls_mpbvp_rhs(state, true); }
+BENCHMARK(VlsMpbvpRhsWithJacobians);
+
+void VlsMpbvpRhsValue(benchmark::State& state) { vls_mpbvp_rhs(state, false); }
 BENCHMARK(VlsMpbvpRhsValue);
 
 void OrbitMpbvpRhsWithJacobians(benchmark::State& state) {
