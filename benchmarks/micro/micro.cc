@@ -2,9 +2,13 @@
 //   build/benchmarks/micro/libopt_micro_bench [--benchmark_repetitions=5]
 #include <benchmark/benchmark.h>
 
+#include "collocation_system.h"  // the solver's private equations: one Newton step
 #include "libopt/indirect.h"
 #include "libopt/problems/orbit_raising.h"
 #include "libopt/problems/vls/ascent.h"
+#include "libopt/problems/vls/guess.h"
+#include "libopt/solvers/collocation.h"
+#include "libopt/solvers/sparse_lu.h"
 
 namespace {
 
@@ -88,6 +92,45 @@ BENCHMARK(VlsMpbvpRhsWithJacobians);
 
 void VlsMpbvpRhsValue(benchmark::State& state) { vls_mpbvp_rhs(state, false); }
 BENCHMARK(VlsMpbvpRhsValue);
+
+// One Newton step of the VLS collocation solve on its converged mesh (437
+// points at the driver's defect 1e-6): the sparse Jacobian of the
+// collocation equations, its KLU factorisation and the correction.
+void VlsCollocationNewtonStep(benchmark::State& state) {
+  const vls::Configuration c = vls::named_configuration("thesis");
+  IndirectMpbvp bvp(vls::make_problem(c));
+  std::vector<PhaseGuess> guesses;
+  for (const StateGuess& s : vls::initial_state_guess(c, bvp.problem(), 11)) {
+    PhaseGuess g;
+    static_cast<StateGuess&>(g) = s;
+    g.lambda = (Eigen::VectorXd(5) << -1.0, 0.0, -1.0, -1.0, 0.0).finished();
+    guesses.push_back(g);
+  }
+  CollocationOptions options;
+  options.residual_tolerance = 1e-6;
+  const CollocationResult solved = solve_collocation(bvp, bvp.make_guess(guesses), options);
+  if (solved.summary.status != Status::kConverged) {
+    state.SkipWithError(solved.summary.message.c_str());
+    return;
+  }
+  std::vector<Eigen::VectorXd> meshes;
+  for (const MpbvpPhaseMesh& p : solved.solution.phases) meshes.push_back(p.tau);
+  collocation::CollocationSystem system(bvp, meshes);
+  const Eigen::VectorXd z = system.pack(solved.solution);
+  SparseLu lu(SparseLuBackend::kKlu);
+  Eigen::VectorXd F;
+  Eigen::SparseMatrix<double> J;
+  std::string error;
+  for (auto _ : state) {
+    system.jacobian(z, F, J, &error);
+    J.makeCompressed();
+    lu.factorize(J);
+    const Eigen::VectorXd dz = lu.solve(-F);
+    benchmark::DoNotOptimize(dz.data());
+  }
+  state.counters["unknowns"] = system.size();
+}
+BENCHMARK(VlsCollocationNewtonStep)->Unit(benchmark::kMillisecond);
 
 void OrbitMpbvpRhsWithJacobians(benchmark::State& state) {
   IndirectMpbvp bvp(orbit_raising::make_problem());
