@@ -168,7 +168,10 @@ CollocationResult solve_collocation(const Mpbvp& problem, const MpbvpSolution& g
     sum.mesh_points = count_points(meshes);
     CollocationSystem system(problem, meshes);
     Eigen::VectorXd z = system.pack(current);
-    const NewtonSummary ns = solve_newton(system, z, options.newton);
+    // The residual at the solution comes with the defect estimate below.
+    NewtonOptions newton = options.newton;
+    newton.final_residual = false;
+    const NewtonSummary ns = solve_newton(system, z, newton);
     sum.newton_iterations += ns.iterations;
     sum.jacobian_evaluations += ns.jacobian_evaluations;
     sum.boundary_residual = 0.0;

@@ -84,8 +84,8 @@ NewtonSummary solve_newton(NewtonSystem& system, Eigen::VectorXd& z, const Newto
     // Converged: take the last correction and report the residual there.
     auto converge = [&](const Eigen::VectorXd& last) {
       z += last;
-      ++s.residual_evaluations;
-      if (system.residual(z, F, &error) && F.allFinite()) {
+      if (options.final_residual) ++s.residual_evaluations;
+      if (options.final_residual && system.residual(z, F, &error) && F.allFinite()) {
         Eigen::Index w;
         s.residual_norm = F.cwiseAbs().maxCoeff(&w);
         s.worst_equation = static_cast<int>(w);
@@ -112,6 +112,9 @@ NewtonSummary solve_newton(NewtonSystem& system, Eigen::VectorXd& z, const Newto
           // another Jacobian.
           if (damping == 1.0 && norm_bar <= options.tolerance) {
             s.correction_norm = norm_bar;
+            Eigen::Index w;
+            s.residual_norm = F_trial.cwiseAbs().maxCoeff(&w);
+            s.worst_equation = static_cast<int>(w);
             return converge(simplified);
           }
           accepted = true;

@@ -82,3 +82,21 @@ TEST_CASE("newton: a wrong-sized or NaN start is refused with a status") {
   z = Eigen::VectorXd::Constant(4, NAN);
   CHECK(solve_newton(chain, z, {}).status == Status::kNanDetected);
 }
+
+TEST_CASE("newton: without the final residual the same root costs one evaluation less") {
+  Chain with(20), without(20);
+  Eigen::VectorXd a = Eigen::VectorXd::Constant(20, 3.0), b = a;
+  NewtonOptions o;
+  const NewtonSummary sa = solve_newton(with, a, o);
+  o.final_residual = false;
+  const NewtonSummary sb = solve_newton(without, b, o);
+  REQUIRE(sa.status == Status::kConverged);
+  REQUIRE(sb.status == Status::kConverged);
+  CHECK(a == b);
+  CHECK(without.residuals == with.residuals - 1);
+  CHECK(sb.residual_evaluations == sa.residual_evaluations - 1);
+  // The reported residual is that of the last point evaluated, one
+  // quadratically convergent step before the root: small, not final.
+  CHECK(sb.residual_norm >= sa.residual_norm);
+  CHECK(sb.residual_norm < 1e-6);
+}

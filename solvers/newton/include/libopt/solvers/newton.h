@@ -36,6 +36,11 @@ struct NewtonOptions {
   // max_i |Δ_i| / (1 + |z_i|) <= tolerance.
   double tolerance = 1e-10;
   double min_damping = 1e-8;
+  // Evaluate F once more at the converged point for residual_norm. Callers
+  // that evaluate it themselves afterwards (collocation) switch it off;
+  // residual_norm is then max |F| at the last point evaluated before the
+  // final correction.
+  bool final_residual = true;
   // KLU: about 20 % faster than UMFPACK on the block-banded collocation
   // and shooting systems (VLS: 0.19 -> 0.15 s CPU for the whole solve).
   SparseLuBackend linear_solver = SparseLuBackend::kKlu;
@@ -48,7 +53,7 @@ struct NewtonSummary {
   int iterations = 0;
   int residual_evaluations = 0;
   int jacobian_evaluations = 0;
-  double residual_norm = 0.0;    // max |F| at the end
+  double residual_norm = 0.0;    // max |F| at the end (see NewtonOptions::final_residual)
   double correction_norm = 0.0;  // last scaled Newton correction
   int worst_equation = -1;       // index of max |F|
 };
