@@ -23,10 +23,11 @@ Outcome ascent(const std::string& method, int threads) {
   out.message = r.message;
   out.iterations = r.iterations;
   out.max_residual = r.verification.boundary_residual_max;
-  // Summed over every solve of the call (AscentResult::Evaluations); no
-  // Hessian count is passed through for the direct stage.
+  // Summed over every solve of the call (AscentResult::Evaluations); the
+  // Hessian count is Ipopt's, so it exists for the direct methods only.
   out.function_evaluations = r.evaluations.rhs;
   out.jacobian_evaluations = r.evaluations.jacobian;
+  if (method == "direct" || method == "direct+indirect") out.hessian_evaluations = r.evaluations.hessian;
   if (!r.trajectory.phases.empty()) {
     const auto& p = r.trajectory.phases.back();
     out.objective = p.x(4, p.x.cols() - 1);  // final mass, kg

@@ -53,10 +53,11 @@ MpbvpSolution cold_guess(const IndirectMpbvp& bvp, const Configuration& c, int n
 // (the benchmark harness reports them).
 thread_local Evaluations* evaluations = nullptr;
 
-void count(std::int64_t rhs, std::int64_t jacobian) {
+void count(std::int64_t rhs, std::int64_t jacobian, std::int64_t hessian = 0) {
   if (!evaluations) return;
   evaluations->rhs += rhs;
   evaluations->jacobian += jacobian;
+  evaluations->hessian += hessian;
 }
 
 CorrectorResult collocate(const Mpbvp& problem, const MpbvpSolution& guess, double tolerance) {
@@ -240,7 +241,7 @@ DirectResult solve_direct_ascent(const Configuration& c, const SolveOptions& o, 
     d.mesh_refinement = false;
   }
   const DirectResult r = solve_direct(ocp, &guess, d);
-  count(r.summary.constraint_evaluations, r.summary.jacobian_evaluations);
+  count(r.summary.constraint_evaluations, r.summary.jacobian_evaluations, r.summary.hessian_evaluations);
   say(o, "direct transcription: " + r.summary.brief_report());
   return r;
 }

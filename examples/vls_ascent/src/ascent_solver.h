@@ -77,6 +77,7 @@ struct Reachability {
 struct Evaluations {
   std::int64_t rhs = 0;
   std::int64_t jacobian = 0;
+  std::int64_t hessian = 0;  // Lagrangian Hessians of the direct solves (Ipopt)
 };
 
 struct AscentResult {
