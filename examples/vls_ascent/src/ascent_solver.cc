@@ -314,11 +314,14 @@ AscentResult solve_counted(const Configuration& config, const SolveOptions& o);
 }  // namespace
 
 AscentResult solve_ascent(const Configuration& config, const SolveOptions& o) {
-  Evaluations counted;
-  evaluations = &counted;
+  // Counts of this call only, also when a solve throws (invalid input).
+  struct Counting {
+    Evaluations counted;
+    Counting() { evaluations = &counted; }
+    ~Counting() { evaluations = nullptr; }
+  } counting;
   AscentResult result = solve_counted(config, o);
-  evaluations = nullptr;
-  result.evaluations = counted;
+  result.evaluations = counting.counted;
   return result;
 }
 
