@@ -87,16 +87,7 @@ int main(int argc, char** argv) {
       report = r.summary.brief_report();
       iterations = r.summary.iterations;
       boundary_residual = r.summary.constraint_violation;
-      trajectory.event_times = r.event_times;
-      for (const DirectPhaseTrajectory& p : r.phases) {
-        PhaseTrajectory pt;
-        pt.t = p.t;
-        pt.x = p.x;
-        pt.u = p.u;
-        pt.lambda = p.lambda;
-        pt.H = Eigen::VectorXd::Constant(p.t.size(), NAN);
-        trajectory.phases.push_back(pt);
-      }
+      trajectory = to_trajectory(r);
     } else if (method == "shooting") {
       ShootingOptions options;
       options.segments_per_phase = settings.segments;

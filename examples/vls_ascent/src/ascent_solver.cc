@@ -207,27 +207,6 @@ void closest_reachable_state(const Configuration& c, const SolveOptions& o, Reac
   reach.miss_v_mps = x(3, j) - std::sqrt(c.environment.mu / c.mission.target_radius_m);
 }
 
-// A direct solution as a trajectory for the checks shared with the
-// indirect path (re-simulation of its control, dynamic pressure).
-OcpTrajectory as_trajectory(const DirectResult& d) {
-  OcpTrajectory tr;
-  tr.event_times = d.event_times;
-  tr.multipliers = d.nu;
-  tr.max_abs_hamiltonian = NAN;  // no Hamiltonian: the direct path has estimates only
-  tr.min_hamiltonian_curvature = NAN;
-  for (const DirectPhaseTrajectory& p : d.phases) {
-    PhaseTrajectory pt;
-    pt.t = p.t;
-    pt.x = p.x;
-    pt.lambda = p.lambda;
-    pt.u = p.u;
-    pt.H = Eigen::VectorXd::Constant(p.t.size(), NAN);
-    pt.Huu_min = Eigen::VectorXd::Constant(p.t.size(), NAN);
-    tr.phases.push_back(pt);
-  }
-  return tr;
-}
-
 DirectResult solve_direct_ascent(const Configuration& c, const SolveOptions& o, const OcpProblem& ocp) {
   const std::vector<StateGuess> guess = vls::initial_state_guess(c, ocp, o.guess_nodes);
   DirectOptions d;
@@ -270,7 +249,7 @@ AscentResult solve_with_direct(const Configuration& c, const SolveOptions& o,
   }
   if (o.method == "direct") {
     result.strategy = "direct transcription (Ipopt, Hermite-Simpson)";
-    result.trajectory = as_trajectory(d);
+    result.trajectory = to_trajectory(d);
     Verification& v = result.verification;
     const ResimulationError re = resimulate(c, bvp->problem(), result.trajectory);
     v.boundary_residual_max = d.summary.constraint_violation;

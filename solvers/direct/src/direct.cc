@@ -271,6 +271,25 @@ DirectResult solve_direct(const OcpProblem& problem, const std::vector<StateGues
   }
 }
 
+OcpTrajectory to_trajectory(const DirectResult& d) {
+  OcpTrajectory tr;
+  tr.event_times = d.event_times;
+  tr.multipliers = d.nu;
+  tr.max_abs_hamiltonian = NAN;
+  tr.min_hamiltonian_curvature = NAN;
+  for (const DirectPhaseTrajectory& p : d.phases) {
+    PhaseTrajectory pt;
+    pt.t = p.t;
+    pt.x = p.x;
+    pt.lambda = p.lambda;
+    pt.u = p.u;
+    pt.H = Eigen::VectorXd::Constant(p.t.size(), NAN);
+    pt.Huu_min = Eigen::VectorXd::Constant(p.t.size(), NAN);
+    tr.phases.push_back(std::move(pt));
+  }
+  return tr;
+}
+
 MpbvpSolution to_indirect_guess(const IndirectMpbvp& indirect, const DirectResult& direct) {
   const OcpProblem& problem = indirect.problem();
   const int N = problem.num_phases();

@@ -94,4 +94,15 @@ TEST_CASE("orbit transfer by direct transcription without refinement is close on
   const Eigen::MatrixXd& x = direct.phases[0].x;
   CHECK(x(0, x.cols() - 1) == Approx(1.5252777).epsilon(1e-3));
   CHECK(direct.phases[0].tau.size() == 21);
+
+  // The trajectory form for the shared checks: the same points, no Hamiltonian.
+  const OcpTrajectory tr = to_trajectory(direct);
+  REQUIRE(tr.phases.size() == 1);
+  CHECK(tr.phases[0].x == direct.phases[0].x);
+  CHECK(tr.phases[0].u == direct.phases[0].u);
+  CHECK(tr.phases[0].lambda == direct.phases[0].lambda);
+  CHECK(tr.event_times == direct.event_times);
+  CHECK(tr.phases[0].H.size() == 21);
+  CHECK(std::isnan(tr.phases[0].H(0)));
+  CHECK(std::isnan(tr.max_abs_hamiltonian));
 }

@@ -117,6 +117,11 @@ struct DirectResult {
 DirectResult solve_direct(const OcpProblem& problem, const std::vector<StateGuess>* guess,
                           const DirectOptions& options = {});
 
+// A direct solution in the indirect path's trajectory form, for the checks
+// both share (re-simulation of the control, reports, plots). There is no
+// Hamiltonian on the direct path: H, H_uu and max |H| are NaN.
+OcpTrajectory to_trajectory(const DirectResult& direct);
+
 // The one-call handoff: a direct solution as the initial guess of the
 // indirect MPBVP (y = (x̃, λ̃) at all collocation points, P = [free event
 // times scaled; ν̃ per event]) for solve_collocation / solve_shooting.
