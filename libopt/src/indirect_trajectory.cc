@@ -52,6 +52,7 @@ OcpTrajectory IndirectMpbvp::trajectory(const MpbvpSolution& solution) const {
     out.multipliers.push_back(
         solution.parameters.segment(nu_offset_[e], events_[e].num_constraints()));
   }
+  out.parameters = problem_.parameters();
   out.min_hamiltonian_curvature = std::numeric_limits<double>::infinity();
   for (int k = 0; k < N; ++k) {
     const ScaledPhase& sp = phases_[k];

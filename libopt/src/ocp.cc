@@ -24,6 +24,62 @@ void OcpProblem::set_event(int index, std::shared_ptr<const EventModel> model, E
   events_[index] = {std::move(model), time, std::move(options)};
 }
 
+std::string to_string(ParameterKind kind) {
+  switch (kind) {
+    case ParameterKind::kFixed: return "fixed";
+    case ParameterKind::kHomotopy: return "homotopy";
+    case ParameterKind::kFree: return "free";
+  }
+  return "unknown";
+}
+
+void OcpProblem::set_event_time(int index, EventTime time) {
+  if (index < 0 || index >= num_events())
+    throw std::invalid_argument("OcpProblem::set_event_time: event index " + std::to_string(index) +
+                                " outside 0.." + std::to_string(num_events() - 1));
+  events_[index].time = time;
+}
+
+int OcpProblem::add_parameter(ParameterSpec spec) {
+  parameter_specs_.push_back(std::move(spec));
+  parameters_.conservativeResize(static_cast<Eigen::Index>(parameter_specs_.size()));
+  parameters_(parameters_.size() - 1) = parameter_specs_.back().value;
+  return static_cast<int>(parameter_specs_.size()) - 1;
+}
+
+void OcpProblem::set_parameters(const Eigen::VectorXd& values) {
+  parameters_ = values;
+  parameter_specs_.assign(static_cast<size_t>(values.size()), ParameterSpec{});
+  for (Eigen::Index i = 0; i < values.size(); ++i) parameter_specs_[i].value = values(i);
+}
+
+void OcpProblem::set_parameter_value(int index, double value) {
+  if (index < 0 || index >= num_parameters())
+    throw std::invalid_argument("OcpProblem::set_parameter_value: parameter index " +
+                                std::to_string(index) + " outside 0.." +
+                                std::to_string(num_parameters() - 1));
+  parameters_(index) = value;
+  parameter_specs_[index].value = value;
+}
+
+std::string OcpProblem::parameter_name(int i) const {
+  const std::string& name = parameter_specs_[i].name;
+  return name.empty() ? "p" + std::to_string(i) : name;
+}
+
+int OcpProblem::homotopy_parameter() const {
+  for (int i = 0; i < num_parameters(); ++i)
+    if (parameter_specs_[i].kind == ParameterKind::kHomotopy) return i;
+  return -1;
+}
+
+std::vector<int> OcpProblem::free_parameters() const {
+  std::vector<int> out;
+  for (int i = 0; i < num_parameters(); ++i)
+    if (parameter_specs_[i].kind == ParameterKind::kFree) out.push_back(i);
+  return out;
+}
+
 Eigen::VectorXd OcpProblem::state_scale(int k) const {
   const auto& s = phases_[k].options.state_scale;
   return s.size() ? s : Eigen::VectorXd::Ones(num_states(k));
@@ -68,6 +124,22 @@ std::string OcpProblem::validate() const {
   if (!(std::isfinite(time_scale_) && time_scale_ > 0)) return "time scale must be positive";
   if (!(std::isfinite(cost_scale_) && cost_scale_ > 0)) return "cost scale must be positive";
   if (!parameters_.allFinite()) return "static parameters contain NaN or Inf";
+  int homotopies = 0;
+  for (int i = 0; i < num_parameters(); ++i) {
+    const ParameterSpec& s = parameter_specs_[i];
+    const std::string where = "parameter " + std::to_string(i) + " (" + parameter_name(i) + ")";
+    if (s.kind == ParameterKind::kHomotopy) {
+      ++homotopies;
+      if (!std::isfinite(s.homotopy_start)) return where + ": homotopy start is not finite";
+    }
+    if (s.kind == ParameterKind::kFree) {
+      if (std::isnan(s.lower) || std::isnan(s.upper) || s.lower > s.upper)
+        return where + ": bounds are NaN or not ordered";
+      if (s.value < s.lower || s.value > s.upper) return where + ": guess outside its bounds";
+      if (!(std::isfinite(s.scale) && s.scale > 0)) return where + ": scale must be positive";
+    }
+  }
+  if (homotopies > 1) return "more than one homotopy parameter (at most one may be declared)";
   for (int k = 0; k < num_phases(); ++k) {
     const auto& m = *phases_[k].model;
     const auto& o = phases_[k].options;

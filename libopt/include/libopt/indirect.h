@@ -25,6 +25,7 @@
 #include "libopt/mpbvp.h"
 #include "libopt/ocp.h"
 #include "libopt/scaling.h"
+#include "libopt/trajectory.h"
 
 namespace libopt {
 
@@ -52,26 +53,6 @@ struct ControlSolution {
   Eigen::MatrixXd Huu;         // at u
   std::vector<bool> at_bound;  // control i held at a bound
   int iterations = 0;
-};
-
-// Physical trajectory of a solution (per phase, on the solution mesh).
-struct PhaseTrajectory {
-  Eigen::VectorXd t;        // s
-  Eigen::MatrixXd x;        // states × nodes, physical
-  Eigen::MatrixXd lambda;   // physical costates (∂J/∂x)
-  Eigen::MatrixXd u;        // controls × nodes
-  Eigen::VectorXd H;        // scaled Hamiltonian H̃ (cost rate O(1))
-  Eigen::VectorXd Huu_min;  // smallest eigenvalue of H̃_uu on free controls
-};
-
-struct OcpTrajectory {
-  std::vector<PhaseTrajectory> phases;
-  Eigen::VectorXd event_times;             // s
-  std::vector<Eigen::VectorXd> multipliers;  // ν̃ per event (scaled)
-  double max_abs_hamiltonian = 0.0;        // max |H̃| over all nodes
-  double min_hamiltonian_curvature = 0.0;  // min over nodes of Huu_min
-  bool ok = true;
-  std::string error;
 };
 
 // Initial guess per phase: states in physical units and a constant scaled

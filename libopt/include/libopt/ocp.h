@@ -8,7 +8,9 @@
 //
 // Phase k runs from event k to event k+1; event 0 is the start, event N the
 // end, the others are interfaces (linkage with jumps). Event times are
-// fixed or free. Static parameters p are fixed problem data here.
+// fixed or free. Static parameters p (see ParameterSpec) are fixed problem
+// data, a homotopy parameter a solve strategy may continue along, or free
+// design parameters to optimise.
 //
 // Scaling: solvers work on non-dimensional variables t̃ = t / time_scale,
 // x̃ = x / state_scale, J̃ = J / cost_scale, ψ̃ = ψ / constraint_scale. The
@@ -56,6 +58,40 @@ struct PhaseOptions {
 struct StateGuess {
   Eigen::VectorXd tau;
   Eigen::MatrixXd x;  // states × tau.size()
+  Eigen::MatrixXd u;  // controls × tau.size(); empty: the solver's own control guess
+};
+
+// One static parameter p_i, seen by every phase and event function.
+enum class ParameterKind {
+  kFixed,     // problem data
+  kHomotopy,  // problem data along which a strategy may continue: from
+              // homotopy_start (an easy problem, e.g. no aerodynamic forces)
+              // to `value` (the problem as stated)
+  kFree,      // a design variable to optimise, within [lower, upper]
+};
+std::string to_string(ParameterKind kind);  // "fixed", "homotopy", "free"
+
+struct ParameterSpec {
+  std::string name;                 // for reports ("aero_scale", "p1_kg")
+  double value = 0.0;               // the value (fixed, homotopy), or the guess (free)
+  ParameterKind kind = ParameterKind::kFixed;
+  double lower = -std::numeric_limits<double>::infinity();  // kFree
+  double upper = std::numeric_limits<double>::infinity();
+  double scale = 1.0;               // typical magnitude (kFree)
+  double homotopy_start = 0.0;      // kHomotopy
+
+  static ParameterSpec fixed(std::string name, double value) {
+    return {std::move(name), value, ParameterKind::kFixed};
+  }
+  static ParameterSpec homotopy(std::string name, double value, double start) {
+    ParameterSpec s{std::move(name), value, ParameterKind::kHomotopy};
+    s.homotopy_start = start;
+    return s;
+  }
+  static ParameterSpec free(std::string name, double guess, double lower, double upper,
+                            double scale = 1.0) {
+    return {std::move(name), guess, ParameterKind::kFree, lower, upper, scale};
+  }
 };
 
 struct EventOptions {
@@ -70,7 +106,15 @@ class OcpProblem {
   // Sets the statement of event `index` (0 .. num_phases()).
   void set_event(int index, std::shared_ptr<const EventModel> model, EventTime time,
                  EventOptions options = {});
-  void set_parameters(Eigen::VectorXd values) { parameters_ = std::move(values); }
+  // Replaces the event's time (fixed value, or the guess and bounds of a
+  // free time), e.g. to start from a guess's event times.
+  void set_event_time(int index, EventTime time);
+  // Static parameters, in the order added; p(i) in the user's functions.
+  int add_parameter(ParameterSpec spec);
+  // Shorthand: every entry a fixed, unnamed parameter (replaces all).
+  void set_parameters(const Eigen::VectorXd& values);
+  // Sets the value of parameter i (e.g. a homotopy step, a free parameter's guess).
+  void set_parameter_value(int index, double value);
   void set_time_scale(double s) { time_scale_ = s; }
   void set_cost_scale(double s) { cost_scale_ = s; }
 
@@ -87,6 +131,13 @@ class OcpProblem {
   const EventTime& event_time(int e) const { return events_[e].time; }
   bool has_event(int e) const { return events_[e].model != nullptr; }
   const Eigen::VectorXd& parameters() const { return parameters_; }
+  int num_parameters() const { return static_cast<int>(parameters_.size()); }
+  const ParameterSpec& parameter(int i) const { return parameter_specs_[i]; }
+  std::string parameter_name(int i) const;  // "p<i>" when none was given
+  // Index of the homotopy parameter (at most one), or −1.
+  int homotopy_parameter() const;
+  // Indices of the free parameters, in order.
+  std::vector<int> free_parameters() const;
   double time_scale() const { return time_scale_; }
   double cost_scale() const { return cost_scale_; }
   // State scale of phase k (ones when not given).
@@ -115,6 +166,7 @@ class OcpProblem {
   std::vector<PhaseEntry> phases_;
   std::vector<EventEntry> events_{1};
   Eigen::VectorXd parameters_;
+  std::vector<ParameterSpec> parameter_specs_;
   double time_scale_ = 1.0;
   double cost_scale_ = 1.0;
 };

@@ -690,6 +690,9 @@ Eigen::VectorXd Transcription::initial_point(const std::vector<StateGuess>* gues
         throw std::invalid_argument("solve_direct: guess of phase " + std::to_string(k) +
                                     ": x must be " + std::to_string(ph.n) +
                                     " x tau.size() with at least two points");
+      if (g.u.size() && (g.u.rows() != ph.m || g.u.cols() != g.tau.size()))
+        throw std::invalid_argument("solve_direct: guess of phase " + std::to_string(k) +
+                                    ": u must be " + std::to_string(ph.m) + " x tau.size()");
       for (Eigen::Index i = 1; i < g.tau.size(); ++i)
         if (!(g.tau(i) > g.tau(i - 1)))
           throw std::invalid_argument("solve_direct: guess of phase " + std::to_string(k) +
@@ -709,8 +712,20 @@ Eigen::VectorXd Transcription::initial_point(const std::vector<StateGuess>* gues
         xs = (1.0 - tau) * start[k] + tau * end[k];
       }
       for (int c = 0; c < ph.n; ++c) z(state_index(k, i) + c) = clamp_into(xs(c), ph.lower(c), ph.upper(c));
-      for (int c = 0; c < ph.m; ++c)
-        z(control_index(k, i) + c) = middle(ph.lower(ph.n + c), ph.upper(ph.n + c), 0.0);
+      const StateGuess* g = guess ? &(*guess)[k] : nullptr;
+      if (g && g->u.size()) {
+        // The guess's controls, linear between its points, inside the bounds.
+        const Eigen::Index M = g->tau.size();
+        Eigen::Index j = std::upper_bound(g->tau.data(), g->tau.data() + M, tau) - g->tau.data() - 1;
+        j = std::min<Eigen::Index>(std::max<Eigen::Index>(j, 0), M - 2);
+        const double s = clamp_into((tau - g->tau(j)) / (g->tau(j + 1) - g->tau(j)), 0.0, 1.0);
+        for (int c = 0; c < ph.m; ++c)
+          z(control_index(k, i) + c) = clamp_into((1.0 - s) * g->u(c, j) + s * g->u(c, j + 1),
+                                                  ph.lower(ph.n + c), ph.upper(ph.n + c));
+      } else {
+        for (int c = 0; c < ph.m; ++c)
+          z(control_index(k, i) + c) = middle(ph.lower(ph.n + c), ph.upper(ph.n + c), 0.0);
+      }
     }
   }
   return z;

@@ -112,7 +112,8 @@ struct DirectResult {
 // phase, physical states on τ ∈ [0, 1]) may be null: states are then
 // interpolated linearly between boundary values that satisfy the event
 // constraints in the least-squares sense (from the middle of the bounds),
-// controls are the middle of their bounds (or 0 clamped into them).
+// controls are the middle of their bounds (or 0 clamped into them). A
+// guess with controls (StateGuess::u) starts the controls from them.
 // Invalid problems or options give kInvalidInput with a message.
 DirectResult solve_direct(const OcpProblem& problem, const std::vector<StateGuess>* guess,
                           const DirectOptions& options = {});

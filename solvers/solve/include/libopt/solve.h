@@ -1,0 +1,149 @@
+#pragma once
+// One call from a problem statement to a verified optimum.
+//
+//   libopt::SolveResult r = libopt::solve(problem);           // kAuto, no guess
+//   if (!r.verified) report(r.message);                        // says what failed
+//   use(r.objective, r.trajectory);                            // physical units
+//
+// kAuto, with no guess or a guess without costates:
+//  1. direct transcription (Ipopt) from the guess (the default guess when
+//     none is given, see default_guess());
+//  2. if it fails and the problem declares a homotopy parameter: direct at
+//     the parameter's homotopy start, then continuation along it to the
+//     stated value (each step warm-started from the last);
+//  3. when the indirect path can honour the statement (no path
+//     constraints, no state bounds, no free parameters): the direct
+//     solution's costate estimates start collocation (the handoff), which
+//     converges the exact indirect optimum;
+//  4. verify() the result; the first verified answer of (indirect,
+//     direct) is returned, else the best unverified one with its failures.
+// With a guess that has costates, kAuto tries collocation from it first
+// and falls back to the sequence above. Every step is reported in
+// SolveResult::steps.
+//
+// Thread safety: solve() may be called from several threads at once on
+// different problems; calls that use the direct path are serialised
+// internally (Ipopt with MUMPS is not re-entrant). Results are
+// deterministic: the same input gives the same result bit for bit.
+
+#include <cstdint>
+#include <functional>
+#include <map>
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "libopt/guess.h"
+#include "libopt/logging.h"
+#include "libopt/ocp.h"
+#include "libopt/status.h"
+#include "libopt/trajectory.h"
+#include "libopt/verify.h"
+
+#if __has_include("libopt/solvers/collocation.h")
+#include "libopt/solvers/collocation.h"
+#endif
+#if __has_include("libopt/solvers/shooting.h")
+#include "libopt/solvers/shooting.h"
+#endif
+#if __has_include("libopt/solvers/direct.h")
+#include "libopt/solvers/direct.h"
+#endif
+
+namespace libopt {
+
+enum class SolveMethod {
+  kAuto,                    // see the top of this file
+  kDirect,                  // direct transcription only, verified by re-simulation
+  kCollocation,             // indirect, collocation from the guess
+  kShooting,                // indirect, collocation then multiple shooting
+  kDirectThenCollocation,   // direct, handoff, collocation
+  kDirectThenShooting,      // direct, handoff, multiple shooting
+};
+std::string to_string(SolveMethod method);  // "auto", "direct", "collocation", ...
+// Parses the names to_string gives (and "direct+indirect" for
+// kDirectThenCollocation); false for anything else.
+bool parse_solve_method(const std::string& name, SolveMethod* method);
+
+// What a solve is doing, for progress lines; returning false cancels the
+// solve (status kUserAbort).
+struct SolveProgress {
+  std::string step;     // e.g. "direct", "continuation", "collocation"
+  std::string message;  // one line
+};
+using SolveProgressCallback = std::function<bool(const SolveProgress&)>;
+
+struct SolveOptions {
+  SolveMethod method = SolveMethod::kAuto;
+  // Points per phase of the default guess (and of a guess's resampling).
+  int guess_points = 21;
+  // Back-end options (defaults as each back-end documents them, except
+  // where solve() says otherwise).
+#if __has_include("libopt/solvers/direct.h")
+  DirectOptions direct;
+#endif
+#if __has_include("libopt/solvers/collocation.h")
+  CollocationOptions collocation;
+#endif
+#if __has_include("libopt/solvers/shooting.h")
+  ShootingOptions shooting;
+#endif
+  // Continuation along the homotopy parameter (kAuto's fallback).
+  bool homotopy_fallback = true;
+  int max_homotopy_steps = 60;
+  VerifyTolerances verify;
+  SolveProgressCallback progress;
+  LogCallback log;
+  bool validate(std::string* why) const;
+};
+
+// One step of the strategy.
+struct SolveStep {
+  std::string method;   // "direct", "collocation", "shooting", "continuation", "verify"
+  Status status = Status::kSolverFailure;
+  std::string message;
+  int iterations = 0;
+  std::int64_t function_evaluations = 0;  // pointwise rhs (indirect) or NLP g (direct)
+  std::int64_t jacobian_evaluations = 0;
+  std::int64_t hessian_evaluations = 0;
+  double wall_time_s = 0.0;
+};
+
+struct SolveResult {
+  Status status = Status::kSolverFailure;  // kConverged only when verified
+  std::string message;
+  double objective = 0.0;       // J as stated (a maximisation of m stated as min −m gives −m)
+  bool verified = false;
+  Verification verification;
+  std::string method;           // the path of the returned trajectory ("collocation", "direct", ...)
+  OcpTrajectory trajectory;     // physical units
+  Eigen::VectorXd free_parameters;  // values of the free parameters, in order
+  std::vector<Arc> arcs;        // switching structure (reserved)
+  NlpWarmStart nlp;             // the direct path's NLP point and multipliers (reserved)
+  std::vector<SolveStep> steps;
+  double wall_time_s = 0.0;     // statement to verified solution
+  // Sums over the steps.
+  int iterations() const;
+  std::int64_t function_evaluations() const;
+  std::int64_t jacobian_evaluations() const;
+  std::int64_t hessian_evaluations() const;
+  std::string brief_report() const;
+  std::string full_report() const;
+};
+
+SolveResult solve(const OcpProblem& problem, const SolveOptions& options = {},
+                  const Guess* guess = nullptr);
+
+// The guess kAuto starts from when none is given (see guess_default.cc):
+// event states that satisfy every event constraint and change as little
+// as the constraints allow, spread over the phases in proportion to their
+// durations (a minimum-norm solve over all event states), states linear in
+// time between them, and the controls that best fit those state rates
+// (least squares of the dynamics defect, inside the control bounds).
+Guess default_guess(const OcpProblem& problem, int points_per_phase = 21);
+
+// The result as the guess of another solve (warm start).
+Guess to_guess(const OcpProblem& problem, const SolveResult& result);
+
+}  // namespace libopt

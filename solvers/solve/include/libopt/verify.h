@@ -1,0 +1,83 @@
+#pragma once
+// Verification of a solution of an OcpProblem, independent of the solver
+// that produced it:
+//  - event constraints ψ̃_e at the trajectory's event states (scaled units);
+//  - path constraints g̃ ≤ tol and state/control bounds at every point;
+//  - Hamiltonian conditions, phase by phase, where the trajectory has
+//    costates: H̃ constant in an autonomous phase (spread), and at every
+//    free event time the transversality value H̃(t⁻) − H̃(t⁺) + ∂Φ̃/∂t̃ = 0;
+//    a phase between fixed event times may have any constant H̃;
+//  - Legendre–Clebsch: H̃_uu positive definite on controls off their bounds;
+//  - re-simulation: the controls (C¹ cubic interpolation of the trajectory's
+//    points, angles unwrapped) are flown through every phase with CVODES at
+//    tight tolerance from the trajectory's initial state, through every
+//    event's jump (x⁺ from the event's constraints given x⁻, in the
+//    least-squares sense), and the re-simulated end state of each phase is
+//    compared with the trajectory's (scaled by the state scale, or
+//    against absolute per-state thresholds where given); path constraints
+//    are checked again on the dense re-simulated trajectory.
+//
+// Thresholds (VerifyTolerances) are in the solver's scaled units unless
+// said otherwise; the defaults are those of a converged solution in the
+// toolkit's conventions (boundary 1e-8, H spread 1e-6).
+
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "libopt/ocp.h"
+#include "libopt/trajectory.h"
+
+namespace libopt {
+
+struct VerifyTolerances {
+  double event_residual = 1e-8;          // max |ψ̃| (scaled)
+  double hamiltonian_spread = 1e-6;      // max − min of H̃ in an autonomous phase
+  double transversality = 1e-6;          // |H̃(t⁻) − H̃(t⁺) + ∂Φ̃/∂t̃| at free event times
+  double min_curvature = 0.0;            // H̃_uu's smallest eigenvalue must exceed this
+  double path_constraint = 1e-6;         // max g̃ at the points (scaled g)
+  double bound = 1e-8;                   // bound violation, relative to 1 + |bound|
+  // Re-simulation: phase-end state error scaled by the state scale, unless
+  // `resimulation_absolute` gives a physical threshold per state of the
+  // last phase's end (NaN or Inf: that state not checked there).
+  double resimulation = 1e-4;
+  Eigen::VectorXd resimulation_absolute;
+  double resimulation_rtol = 1e-11, resimulation_atol = 1e-10;  // CVODES, scaled states
+  // Path constraints on the dense re-simulation: g (scaled) at most this.
+  double resimulated_path_constraint = 1e-3;
+  int resimulation_points_per_phase = 400;
+  bool check_hamiltonian = true;         // false: skip H checks (e.g. direct costates)
+  bool check_resimulation = true;
+  bool validate(std::string* why) const;
+};
+
+struct VerificationCheck {
+  std::string name;     // "event_residual", "hamiltonian_spread[phase 1]", "resimulation", ...
+  double value = 0.0;
+  double threshold = 0.0;
+  bool passed = false;
+  std::string detail;   // where the worst value occurs, in words
+};
+
+struct Verification {
+  bool passed = false;
+  std::vector<VerificationCheck> checks;
+  // Re-simulated state at each phase end (physical), and the dense
+  // re-simulated trajectory (states only; controls interpolated).
+  std::vector<Eigen::VectorXd> resimulated_end_states;
+  std::vector<PhaseTrajectory> resimulated;
+  // "name value > threshold (detail); ..." of every failed check.
+  std::string failures() const;
+  const VerificationCheck* find(const std::string& name) const;
+};
+
+Verification verify(const OcpProblem& problem, const OcpTrajectory& trajectory,
+                    const VerifyTolerances& tolerances = {});
+
+// Path constraints g at every point of the trajectory (fills
+// PhaseTrajectory::g), and H̃, H̃_uu where the trajectory has costates but
+// no H (direct solutions).
+void evaluate_along(const OcpProblem& problem, OcpTrajectory* trajectory);
+
+}  // namespace libopt
