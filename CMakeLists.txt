@@ -34,6 +34,8 @@ find_package(PkgConfig REQUIRED)
 pkg_check_modules(IPOPT REQUIRED IMPORTED_TARGET ipopt)
 find_package(LAPACK REQUIRED)
 find_library(SLICOT_LIBRARY NAMES slicot REQUIRED)
+# Header-only; libopt::solve serialises guesses and results with it.
+find_package(nlohmann_json 3 REQUIRED)
 
 add_subdirectory(libopt)
 add_subdirectory(solvers)
@@ -41,7 +43,6 @@ add_subdirectory(problems)
 
 if(LIBOPT_BUILD_EXAMPLES OR LIBOPT_BUILD_TESTS OR LIBOPT_BUILD_BENCHMARKS)
   find_package(tomlplusplus REQUIRED)
-  find_package(nlohmann_json 3 REQUIRED)
   find_package(CLI11 2 REQUIRED CONFIG)
   add_subdirectory(examples)
 endif()

@@ -1,4 +1,4 @@
-foreach(module riccati simulation nlopt newton collocation shooting continuation direct)
+foreach(module riccati simulation nlopt newton collocation shooting continuation direct solve)
   if(EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/${module}/CMakeLists.txt" AND NOT module IN_LIST LIBOPT_EXCLUDE_MODULES)
     add_subdirectory(${module})
   endif()

@@ -13,8 +13,7 @@
 //    tight tolerance from the trajectory's initial state, through every
 //    event's jump (x⁺ from the event's constraints given x⁻, in the
 //    least-squares sense), and the re-simulated end state of each phase is
-//    compared with the trajectory's (scaled by the state scale, or
-//    against absolute per-state thresholds where given); path constraints
+//    compared with the trajectory's (scaled by the state scale); path constraints
 //    are checked again on the dense re-simulated trajectory.
 //
 // Thresholds (VerifyTolerances) are in the solver's scaled units unless
@@ -38,11 +37,9 @@ struct VerifyTolerances {
   double min_curvature = 0.0;            // H̃_uu's smallest eigenvalue must exceed this
   double path_constraint = 1e-6;         // max g̃ at the points (scaled g)
   double bound = 1e-8;                   // bound violation, relative to 1 + |bound|
-  // Re-simulation: phase-end state error scaled by the state scale, unless
-  // `resimulation_absolute` gives a physical threshold per state of the
-  // last phase's end (NaN or Inf: that state not checked there).
+  // Re-simulation: max over phase ends and states of the error divided by
+  // the state scale (VLS: 1e-4 of 1e6 m and 1e3 m/s is 100 m, 0.1 m/s).
   double resimulation = 1e-4;
-  Eigen::VectorXd resimulation_absolute;
   double resimulation_rtol = 1e-11, resimulation_atol = 1e-10;  // CVODES, scaled states
   // Path constraints on the dense re-simulation: g (scaled) at most this.
   double resimulated_path_constraint = 1e-3;

@@ -1,0 +1,48 @@
+#include "control_history.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace libopt {
+
+ControlHistory::ControlHistory(const OcpProblem& problem, int phase, const PhaseTrajectory& p)
+    : t_(p.t), u_(p.u) {
+  const PhaseOptions& o = problem.phase_options(phase);
+  for (Eigen::Index c = 0; c < u_.rows(); ++c) {
+    if (c >= static_cast<Eigen::Index>(o.angle_controls.size()) || !o.angle_controls[c]) continue;
+    for (Eigen::Index j = 1; j < u_.cols(); ++j)
+      u_(c, j) = u_(c, j - 1) + std::remainder(u_(c, j) - u_(c, j - 1), 2 * M_PI);
+  }
+  const int m = problem.num_controls(phase);
+  lower_ = o.control_lower.size() ? o.control_lower
+                                  : Eigen::VectorXd::Constant(m, -std::numeric_limits<double>::infinity());
+  upper_ = o.control_upper.size() ? o.control_upper
+                                  : Eigen::VectorXd::Constant(m, std::numeric_limits<double>::infinity());
+}
+
+Eigen::VectorXd ControlHistory::operator()(double t) const {
+  const Eigen::Index n = t_.size(), m = u_.rows();
+  Eigen::VectorXd out(m);
+  if (m == 0) return out;
+  if (n == 1) return u_.col(0);
+  const double* b = t_.data();
+  Eigen::Index i = std::upper_bound(b, b + n, t) - b - 1;
+  i = std::clamp<Eigen::Index>(i, 0, n - 2);
+  // Coincident points (a zero-length interval) carry no slope information.
+  const double h = t_(i + 1) - t_(i);
+  const double s = h > 0 ? std::clamp((t - t_(i)) / h, 0.0, 1.0) : 0.0;
+  auto slope = [&](Eigen::Index j, Eigen::Index c) {
+    const Eigen::Index a = std::max<Eigen::Index>(j - 1, 0), z = std::min<Eigen::Index>(j + 1, n - 1);
+    const double dt = t_(z) - t_(a);
+    return dt > 0 ? (u_(c, z) - u_(c, a)) / dt : 0.0;
+  };
+  const double s2 = s * s, s3 = s2 * s;
+  for (Eigen::Index c = 0; c < m; ++c) {
+    const double v = (2 * s3 - 3 * s2 + 1) * u_(c, i) + (s3 - 2 * s2 + s) * h * slope(i, c) +
+                     (-2 * s3 + 3 * s2) * u_(c, i + 1) + (s3 - s2) * h * slope(i + 1, c);
+    out(c) = std::clamp(v, lower_(c), upper_(c));
+  }
+  return out;
+}
+
+}  // namespace libopt

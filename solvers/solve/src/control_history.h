@@ -1,0 +1,27 @@
+#pragma once
+// A phase's control history u(t) through the trajectory's points, for
+// re-simulation: C¹ piecewise-cubic (Catmull–Rom slopes) per control, with
+// angle controls (PhaseOptions::angle_controls) unwrapped along the phase
+// first so that a 2π branch change is not flown as a turn.
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "libopt/ocp.h"
+#include "libopt/trajectory.h"
+
+namespace libopt {
+
+class ControlHistory {
+ public:
+  ControlHistory(const OcpProblem& problem, int phase, const PhaseTrajectory& trajectory);
+  // Clamped to the phase's time span and to the control bounds.
+  Eigen::VectorXd operator()(double t) const;
+
+ private:
+  Eigen::VectorXd t_;
+  Eigen::MatrixXd u_;  // controls × points (unwrapped)
+  Eigen::VectorXd lower_, upper_;
+};
+
+}  // namespace libopt

@@ -1,0 +1,147 @@
+#include "indirect_steps.h"
+
+#include <chrono>
+#include <cmath>
+
+#include "libopt/scaling.h"
+#include "libopt/verify.h"
+
+namespace libopt {
+
+namespace {
+
+double seconds_since(std::chrono::steady_clock::time_point t) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t).count();
+}
+
+}  // namespace
+
+MpbvpSolution to_mpbvp_guess(const IndirectMpbvp& bvp, const Guess& guess) {
+  const OcpProblem& problem = bvp.problem();
+  const int N = problem.num_phases();
+  MpbvpSolution s;
+  s.phases.resize(N);
+  for (int k = 0; k < N; ++k) {
+    const GuessPhase& p = guess.phases[k];
+    const ScaledPhase& sp = bvp.scaled_phase(k);
+    const int n = problem.num_states(k);
+    s.phases[k].tau = guess.phase_tau(k);
+    s.phases[k].y.setZero(2 * n, p.num_points());
+    for (int j = 0; j < p.num_points(); ++j) {
+      s.phases[k].y.col(j).head(n) = p.x.col(j).cwiseQuotient(sp.state_scale());
+      if (p.lambda.cols() == p.x.cols()) s.phases[k].y.col(j).tail(n) = sp.scaled_costate(p.lambda.col(j));
+    }
+  }
+  s.parameters = Eigen::VectorXd::Zero(bvp.num_parameters());
+  for (int e = 0; e <= N; ++e) {
+    if (bvp.time_parameter(e) >= 0) {
+      const double t = guess.event_times.size() ? guess.event_times(e) : problem.event_time(e).value;
+      s.parameters(bvp.time_parameter(e)) = t / problem.time_scale();
+    }
+    if (static_cast<int>(guess.nu.size()) == problem.num_events()) {
+      const int nc = problem.event(e).num_constraints();
+      // ν̃ = ν C / J (see libopt/scaling.h).
+      s.parameters.segment(bvp.multiplier_offset(e), nc) =
+          guess.nu[e].cwiseProduct(problem.constraint_scale(e)) / problem.cost_scale();
+    }
+  }
+  return s;
+}
+
+IndirectOutcome run_collocation(const IndirectMpbvp& bvp, const MpbvpSolution& start, const SolveOptions& options,
+                                const std::string& label) {
+  const auto t0 = std::chrono::steady_clock::now();
+  CollocationOptions o = options.collocation;
+  if (!o.newton.log) o.newton.log = options.log;
+  const CollocationResult c = solve_collocation(bvp, start, o);
+  IndirectOutcome out;
+  out.converged = c.summary.status == Status::kConverged;
+  out.solution = c.solution;
+  out.step = {label,
+              c.summary.status,
+              c.summary.message,
+              c.summary.newton_iterations,
+              c.summary.rhs_evaluations,
+              c.summary.jacobian_evaluations,
+              0,
+              seconds_since(t0)};
+  return out;
+}
+
+IndirectOutcome run_shooting(const IndirectMpbvp& bvp, const MpbvpSolution& start, const SolveOptions& options,
+                             const std::string& label) {
+  const auto t0 = std::chrono::steady_clock::now();
+  ShootingOptions o = options.shooting;
+  if (!o.newton.log) o.newton.log = options.log;
+  const ShootingResult r = solve_shooting(bvp, start, o);
+  IndirectOutcome out;
+  out.converged = r.summary.status == Status::kConverged;
+  out.solution = r.solution;
+  out.step = {label,
+              r.summary.status,
+              r.summary.message,
+              r.summary.iterations,
+              r.summary.rhs_evaluations,
+              r.summary.jacobian_evaluations,
+              0,
+              seconds_since(t0)};
+  return out;
+}
+
+OcpTrajectory indirect_trajectory(const IndirectMpbvp& bvp, const MpbvpSolution& solution) {
+  OcpTrajectory tr = bvp.trajectory(solution);
+  evaluate_along(bvp.problem(), &tr);
+  return tr;
+}
+
+double indirect_objective(const IndirectMpbvp& bvp, const MpbvpSolution& solution) {
+  const OcpProblem& problem = bvp.problem();
+  const int N = problem.num_phases();
+  const double T = problem.time_scale(), J = problem.cost_scale();
+  double total = 0.0;
+  for (int e = 0; e <= N; ++e) {
+    if (!problem.event(e).has_cost()) continue;
+    const ScaledEvent ev(problem, e);
+    const Eigen::VectorXd xm = e > 0 ? Eigen::VectorXd(solution.phases[e - 1].y.col(solution.phases[e - 1].y.cols() - 1).head(ev.num_minus())) : Eigen::VectorXd();
+    const Eigen::VectorXd xp = e < N ? Eigen::VectorXd(solution.phases[e].y.col(0).head(ev.num_plus())) : Eigen::VectorXd();
+    EventEvaluation out;
+    ev.evaluate(bvp.scaled_event_time(e, solution.parameters), xm, xp, DerivativeOrder::kValue, 1.0, nullptr, &out);
+    total += J * out.phi;
+  }
+  for (int k = 0; k < N; ++k) {
+    if (!problem.phase(k).has_running_cost()) continue;
+    const ScaledPhase& sp = bvp.scaled_phase(k);
+    const int n = sp.num_states();
+    const MpbvpPhaseMesh& mesh = solution.phases[k];
+    const double ta = bvp.scaled_event_time(k, solution.parameters);
+    const double tb = bvp.scaled_event_time(k + 1, solution.parameters);
+    // L̃ = (T/J) L, so ∫ L dt = J ∫ L̃ dt̃ = J (t̃_b − t̃_a) ∫ L̃ dτ.
+    auto running = [&](double tau, const Eigen::VectorXd& y, bool* ok) {
+      const double t = ta + tau * (tb - ta);
+      const ControlSolution c = bvp.solve_control(k, t, y.head(n), y.tail(n));
+      if (!c.ok) *ok = false;
+      PhaseEvaluation e;
+      sp.evaluate(t, y.head(n), c.u, DerivativeOrder::kValue, PhaseVariables::kAll, nullptr, &e);
+      return e.L;
+    };
+    bool ok = true;
+    double integral = 0.0;
+    Eigen::VectorXd Fa, Fb;
+    std::string error;
+    for (Eigen::Index j = 0; j + 1 < mesh.tau.size(); ++j) {
+      const double a = mesh.tau(j), b = mesh.tau(j + 1), h = b - a;
+      const Eigen::VectorXd ya = mesh.y.col(j), yb = mesh.y.col(j + 1);
+      if (!bvp.rhs(k, a, ya, solution.parameters, Fa, nullptr, nullptr, &error) ||
+          !bvp.rhs(k, b, yb, solution.parameters, Fb, nullptr, nullptr, &error))
+        return NAN;
+      const Eigen::VectorXd ym = 0.5 * (ya + yb) + h / 8.0 * (Fa - Fb);
+      integral += h / 6.0 * (running(a, ya, &ok) + 4.0 * running(0.5 * (a + b), ym, &ok) + running(b, yb, &ok));
+    }
+    if (!ok) return NAN;
+    total += J * (tb - ta) * integral;
+    (void)T;
+  }
+  return total;
+}
+
+}  // namespace libopt

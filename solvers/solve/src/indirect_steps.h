@@ -1,0 +1,35 @@
+#pragma once
+// The indirect steps of the one-call strategy: a Guess as the MPBVP's
+// starting point, collocation and shooting runs reported as SolveSteps, and
+// an indirect solution's trajectory and objective in physical units.
+#include <string>
+
+#include "libopt/indirect.h"
+#include "libopt/solve.h"
+
+namespace libopt {
+
+struct IndirectOutcome {
+  bool converged = false;
+  MpbvpSolution solution;
+  SolveStep step;
+};
+
+// y = (x̃, λ̃) on the guess's mesh (λ̃ = 0 where the guess has no costates),
+// P = [free event times (scaled); ν̃ per event from the guess's ν or 0].
+MpbvpSolution to_mpbvp_guess(const IndirectMpbvp& bvp, const Guess& guess);
+
+IndirectOutcome run_collocation(const IndirectMpbvp& bvp, const MpbvpSolution& start, const SolveOptions& options,
+                                const std::string& label);
+IndirectOutcome run_shooting(const IndirectMpbvp& bvp, const MpbvpSolution& start, const SolveOptions& options,
+                             const std::string& label);
+
+// The solution's trajectory with path constraints, ν and parameters filled.
+OcpTrajectory indirect_trajectory(const IndirectMpbvp& bvp, const MpbvpSolution& solution);
+
+// J = Σ φ_e + Σ_k ∫ L_k dt (physical): Simpson's rule on every mesh interval,
+// the midpoint state and costate from the cubic Hermite interpolant of the
+// MPBVP solution and the control minimising H there.
+double indirect_objective(const IndirectMpbvp& bvp, const MpbvpSolution& solution);
+
+}  // namespace libopt

@@ -1,0 +1,323 @@
+// The one-call strategy (see libopt/solve.h).
+#include "libopt/solve.h"
+
+#include <chrono>
+#include <cmath>
+#include <memory>
+#include <mutex>
+#include <optional>
+#include <stdexcept>
+
+#include "indirect_steps.h"
+#include "libopt/indirect.h"
+
+namespace libopt {
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+double seconds_since(Clock::time_point t) {
+  return std::chrono::duration<double>(Clock::now() - t).count();
+}
+
+// One solve's bookkeeping: the steps taken, progress and cancellation.
+class Run {
+ public:
+  Run(const SolveOptions& options, SolveResult* result) : options_(options), result_(result) {}
+  // Reports a line; false when the caller cancelled.
+  bool say(const std::string& step, const std::string& message) {
+    log_if(options_.log, LogLevel::kInfo, step + ": " + message);
+    if (options_.progress && !options_.progress({step, message})) cancelled_ = true;
+    return !cancelled_;
+  }
+  bool cancelled() const { return cancelled_; }
+  void add(SolveStep step) {
+    say(step.method, to_string(step.status) + (step.message.empty() ? "" : " (" + step.message + ")"));
+    result_->steps.push_back(std::move(step));
+  }
+  const SolveOptions& options() const { return options_; }
+
+ private:
+  const SolveOptions& options_;
+  SolveResult* result_;
+  bool cancelled_ = false;
+};
+
+#if LIBOPT_SOLVE_HAS_DIRECT
+// Ipopt with MUMPS is not re-entrant: one direct solve at a time per process.
+std::mutex& ipopt_mutex() {
+  static std::mutex m;
+  return m;
+}
+
+struct DirectOutcome {
+  DirectResult result;
+  OcpTrajectory trajectory;
+};
+
+DirectOutcome run_direct(const OcpProblem& problem, const Guess& guess, Run& run, const std::string& label) {
+  const auto t0 = Clock::now();
+  DirectOutcome out;
+  const std::vector<StateGuess> states = guess.state_guesses();
+  DirectOptions o = run.options().direct;
+  if (!o.log) o.log = run.options().log;
+  {
+    std::lock_guard<std::mutex> lock(ipopt_mutex());
+    out.result = solve_direct(problem, &states, o);
+  }
+  const DirectSummary& s = out.result.summary;
+  if (!out.result.phases.empty()) {
+    out.trajectory = to_trajectory(out.result);
+    out.trajectory.nu = out.result.nu_physical;
+    evaluate_along(problem, &out.trajectory);
+  }
+  SolveStep step{label, s.status, s.message, s.iterations, s.constraint_evaluations, s.jacobian_evaluations,
+                 s.hessian_evaluations, seconds_since(t0)};
+  run.add(step);
+  return out;
+}
+
+// Direct at the homotopy parameter's start, then continuation along it to
+// the stated value, each step warm-started from the last solution.
+std::optional<DirectOutcome> direct_homotopy(const OcpProblem& problem, const Guess& guess, Run& run) {
+  const int h = problem.homotopy_parameter();
+  const double target = problem.parameter(h).value, start = problem.parameter(h).homotopy_start;
+  auto at = [&](double s) {
+    OcpProblem p = problem;
+    p.set_parameter_value(h, start + s * (target - start));
+    return p;
+  };
+  if (!run.say("homotopy", "direct at " + problem.parameter_name(h) + " = " + std::to_string(start) +
+                               ", then continuation to " + std::to_string(target)))
+    return std::nullopt;
+  DirectOutcome last = run_direct(at(0.0), guess, run, "direct (homotopy start)");
+  if (last.result.status != Status::kConverged) return std::nullopt;
+  double s = 0.0, step = 0.25;
+  for (int i = 0; i < run.options().max_homotopy_steps && s < 1.0 && !run.cancelled(); ++i) {
+    const double next = std::min(1.0, s + step);
+    const OcpProblem p = at(next);
+    DirectOutcome trial =
+        run_direct(p, to_guess(p, last.trajectory), run, "direct (homotopy s = " + std::to_string(next) + ")");
+    if (trial.result.status == Status::kConverged) {
+      s = next;
+      last = std::move(trial);
+      step = std::min(1.0, 2.0 * step);
+    } else {
+      step *= 0.5;
+      if (step < 1e-3) return std::nullopt;
+    }
+  }
+  if (s < 1.0) return std::nullopt;
+  return last;
+}
+#endif
+
+// The statement features the indirect path does not enforce, or "": it
+// solves without them, and verify() then checks the solution against them
+// (an inactive bound or path constraint leaves the optimum unchanged).
+std::string indirect_unenforced(const OcpProblem& problem) {
+  std::string out;
+  auto add = [&](const std::string& s) { out += (out.empty() ? "" : "; ") + s; };
+  for (int k = 0; k < problem.num_phases(); ++k) {
+    const PhaseOptions& o = problem.phase_options(k);
+    const std::string where = "phase " + std::to_string(k) + (o.name.empty() ? "" : " (" + o.name + ")");
+    if (problem.phase(k).num_path_constraints() > 0) add(where + " has path constraints");
+    if (o.state_lower.size() || o.state_upper.size()) {
+      const int n = problem.num_states(k);
+      bool bounded = false;
+      for (int i = 0; i < n; ++i)
+        bounded = bounded || (o.state_lower.size() && std::isfinite(o.state_lower(i))) ||
+                  (o.state_upper.size() && std::isfinite(o.state_upper(i)));
+      if (bounded) add(where + " has state bounds");
+    }
+  }
+  return out;
+}
+
+void finish(const OcpProblem& problem, SolveResult* r, Clock::time_point start) {
+  r->wall_time_s = seconds_since(start);
+  const std::vector<int> free = problem.free_parameters();
+  r->free_parameters.resize(static_cast<Eigen::Index>(free.size()));
+  for (size_t i = 0; i < free.size(); ++i)
+    r->free_parameters(static_cast<Eigen::Index>(i)) =
+        r->trajectory.parameters.size() == problem.num_parameters() ? r->trajectory.parameters(free[i])
+                                                                    : problem.parameter(free[i]).value;
+}
+
+// Takes a candidate: verifies it and makes it the result if it is the first
+// verified one (or the first candidate at all).
+bool accept(const OcpProblem& problem, const std::string& method, OcpTrajectory trajectory, double objective,
+            const VerifyTolerances& tol, Run& run, SolveResult* r, bool* have) {
+  const auto t0 = Clock::now();
+  Verification v = verify(problem, trajectory, tol);
+  SolveStep step{"verify (" + method + ")", v.passed ? Status::kConverged : Status::kUnverified,
+                 v.passed ? "every check passed" : v.failures(), 0, 0, 0, 0, seconds_since(t0)};
+  run.add(step);
+  if (v.passed || !*have) {
+    r->method = method;
+    r->trajectory = std::move(trajectory);
+    r->objective = objective;
+    r->verification = std::move(v);
+    r->verified = r->verification.passed;
+    *have = true;
+  }
+  return r->verified;
+}
+
+
+// The candidates of one solve: the first verified one wins, else the first.
+struct Attempts {
+  const OcpProblem& problem;
+  Run& run;
+  SolveResult* result;
+  bool have = false;
+  Status last_status = Status::kSolverFailure;
+  std::string last_message;
+  void note(Status s, const std::string& m) {
+    last_status = s;
+    last_message = m;
+  }
+  // Verifies a candidate; true when it is verified (the strategy is done).
+  bool offer(const std::string& method, OcpTrajectory trajectory, double objective) {
+    return accept(problem, method, std::move(trajectory), objective, run.options().verify, run, result, &have);
+  }
+};
+
+void run_strategy(const OcpProblem& stated, const Guess& guess, Attempts& a) {
+  Run& run = a.run;
+  const SolveMethod method = run.options().method;
+#if LIBOPT_SOLVE_HAS_INDIRECT
+  std::unique_ptr<IndirectMpbvp> bvp;
+  try {
+    bvp = std::make_unique<IndirectMpbvp>(stated);
+  } catch (const std::invalid_argument& e) {
+    // The statement has no indirect form (e.g. more event constraints than
+    // states): the direct path alone can solve it.
+    a.note(Status::kInvalidInput, std::string("indirect path: ") + e.what());
+    run.say("indirect", e.what());
+    if (method == SolveMethod::kCollocation || method == SolveMethod::kShooting) return;
+  }
+  // Indirect from the guess itself (kCollocation, kShooting; kAuto when the
+  // guess carries costates).
+  const bool from_guess = method == SolveMethod::kCollocation || method == SolveMethod::kShooting ||
+                          (method == SolveMethod::kAuto && guess.has_costates());
+  if (from_guess && bvp) {
+    IndirectOutcome c = run_collocation(*bvp, to_mpbvp_guess(*bvp, guess), run.options(), "collocation");
+    run.add(c.step);
+    std::string name = "collocation";
+    if (c.converged && method == SolveMethod::kShooting && !run.cancelled()) {
+      c = run_shooting(*bvp, c.solution, run.options(), "shooting");
+      run.add(c.step);
+      name = "shooting";
+    }
+    a.note(c.step.status, name + ": " + c.step.message);
+    if (c.converged && a.offer(name, indirect_trajectory(*bvp, c.solution), indirect_objective(*bvp, c.solution)))
+      return;
+    if (method != SolveMethod::kAuto || run.cancelled()) return;
+  }
+#endif
+#if LIBOPT_SOLVE_HAS_DIRECT
+  if (method == SolveMethod::kCollocation || method == SolveMethod::kShooting || run.cancelled()) return;
+  std::optional<DirectOutcome> d = run_direct(stated, guess, run, "direct");
+  // A solution whose mesh error estimate would not settle (e.g. at a
+  // singular point of the dynamics) is still a close start for the handoff.
+  const bool usable = d->result.status == Status::kConverged ||
+                      (d->result.status == Status::kMeshLimit && !d->result.phases.empty());
+  if (!usable) {
+    a.note(d->result.status, "direct: " + d->result.summary.message);
+    d.reset();
+    if (method == SolveMethod::kAuto && run.options().homotopy_fallback && stated.homotopy_parameter() >= 0 &&
+        !run.cancelled())
+      d = direct_homotopy(stated, guess, run);
+  }
+  if (!d || run.cancelled()) return;
+  a.note(d->result.status, "direct: " + d->result.summary.message);
+#if LIBOPT_SOLVE_HAS_INDIRECT
+  const bool handoff = method == SolveMethod::kAuto ||
+                       method == SolveMethod::kDirectThenCollocation || method == SolveMethod::kDirectThenShooting;
+  if (handoff && bvp) {
+    const bool shooting = method == SolveMethod::kDirectThenShooting;
+    const std::string name = shooting ? "shooting" : "collocation";
+    const MpbvpSolution start = to_indirect_guess(*bvp, d->result);
+    const IndirectOutcome c = shooting ? run_shooting(*bvp, start, run.options(), "shooting (from direct)")
+                                       : run_collocation(*bvp, start, run.options(), "collocation (from direct)");
+    run.add(c.step);
+    a.note(c.step.status, name + " (from direct): " + c.step.message);
+    if (c.converged && a.offer(name, indirect_trajectory(*bvp, c.solution), indirect_objective(*bvp, c.solution)))
+      return;
+    if (run.cancelled()) return;
+  }
+#endif
+  a.offer("direct", d->trajectory, d->result.summary.objective);
+#else
+  (void)stated;
+  (void)guess;
+#endif
+}
+
+}  // namespace
+
+SolveResult solve(const OcpProblem& problem, const SolveOptions& options, const Guess* user_guess) {
+  const auto start = Clock::now();
+  SolveResult r;
+  Run run(options, &r);
+  auto fail = [&](Status status, const std::string& message) {
+    r.status = status;
+    r.message = message;
+    finish(problem, &r, start);
+    return r;
+  };
+  std::string why;
+  if (!options.validate(&why)) return fail(Status::kInvalidInput, "invalid options: " + why);
+  why = problem.validate();
+  if (!why.empty()) return fail(Status::kInvalidInput, "invalid problem: " + why);
+  if (user_guess) {
+    why = user_guess->validate(problem);
+    if (!why.empty()) return fail(Status::kInvalidInput, "invalid guess: " + why);
+  }
+  if (!problem.free_parameters().empty())
+    return fail(Status::kInvalidInput,
+                "free parameters (" + problem.parameter_name(problem.free_parameters()[0]) +
+                    ", ...) are not supported by the back-ends yet: fix their values (ParameterKind::kFixed)");
+  const SolveMethod method = options.method;
+  const bool wants_direct = method == SolveMethod::kDirect || method == SolveMethod::kDirectThenCollocation ||
+                            method == SolveMethod::kDirectThenShooting;
+  const bool wants_indirect = method != SolveMethod::kDirect && method != SolveMethod::kAuto;
+  (void)wants_direct;
+#if !LIBOPT_SOLVE_HAS_DIRECT
+  if (wants_direct) return fail(Status::kInvalidInput, "the direct back-end (libopt::direct) is not built");
+#endif
+#if !LIBOPT_SOLVE_HAS_INDIRECT
+  if (wants_indirect) return fail(Status::kInvalidInput, "the indirect back-ends (collocation, shooting) are not built");
+#endif
+  const std::string unenforced = indirect_unenforced(problem);
+  if (wants_indirect && !unenforced.empty())
+    run.say("indirect", "not enforced on the indirect path, checked by verification: " + unenforced);
+  const OcpProblem stated = user_guess ? user_guess->apply_to(problem) : problem;
+  Guess guess;
+  try {
+    guess = user_guess ? *user_guess : default_guess(stated, options.guess_points);
+  } catch (const std::invalid_argument& e) {
+    return fail(Status::kInvalidInput, e.what());
+  }
+  if (!run.say("guess", user_guess ? "the caller's guess" : "the default guess (minimum-change event states)"))
+    return fail(Status::kUserAbort, "cancelled by the progress callback");
+
+  Attempts a{problem, run, &r, false, Status::kSolverFailure, {}};
+  run_strategy(stated, guess, a);
+  if (run.cancelled()) return fail(Status::kUserAbort, "cancelled by the progress callback");
+  if (!a.have)
+    return fail(a.last_status, a.last_message.empty() ? "no back-end could solve the problem" : a.last_message);
+  r.status = r.verified ? Status::kConverged : Status::kUnverified;
+  r.message = r.verified ? "converged and verified (" + r.method + ")"
+                         : "converged (" + r.method + ") but not verified: " + r.verification.failures();
+  const bool indirect_result = r.method == "collocation" || r.method == "shooting";
+  if (indirect_result && !unenforced.empty())
+    r.message += "; not enforced by the indirect path (" + unenforced + "), " +
+                 (r.verified ? "satisfied by the solution" : "see the verification");
+  finish(problem, &r, start);
+  return r;
+}
+
+}  // namespace libopt

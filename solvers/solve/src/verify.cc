@@ -1,0 +1,388 @@
+// Verification of a trajectory against its statement (see libopt/verify.h).
+#include "libopt/verify.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <limits>
+#include <sstream>
+
+#include <Eigen/Eigenvalues>
+
+#include "control_history.h"
+#include "event_jump.h"
+#include "libopt/scaling.h"
+#include "libopt/solvers/ode_integrator.h"
+
+namespace libopt {
+
+namespace {
+
+std::string fmt(const char* f, double a) {
+  char b[64];
+  std::snprintf(b, sizeof b, f, a);
+  return b;
+}
+
+bool finite_all(const Eigen::VectorXd& v) { return v.size() > 0 && v.allFinite(); }
+
+// Adds a check "value ≤ threshold" (NaN fails).
+void add(Verification* v, std::string name, double value, double threshold, std::string detail) {
+  VerificationCheck c{std::move(name), value, threshold, value <= threshold, std::move(detail)};
+  v->checks.push_back(std::move(c));
+}
+
+// The event's state just before (end of phase e−1) and after (start of phase e).
+void event_states(const OcpTrajectory& tr, int e, Eigen::VectorXd* xm, Eigen::VectorXd* xp) {
+  const int N = static_cast<int>(tr.phases.size());
+  *xm = e > 0 ? Eigen::VectorXd(tr.phases[e - 1].x.col(tr.phases[e - 1].x.cols() - 1))
+              : Eigen::VectorXd();
+  *xp = e < N ? Eigen::VectorXd(tr.phases[e].x.col(0)) : Eigen::VectorXd();
+}
+
+std::string check_shape(const OcpProblem& problem, const OcpTrajectory& tr) {
+  const int N = problem.num_phases();
+  if (static_cast<int>(tr.phases.size()) != N) return "the trajectory's phase count differs from the problem's";
+  if (tr.event_times.size() != N + 1) return "the trajectory needs one event time per event";
+  for (int k = 0; k < N; ++k) {
+    const PhaseTrajectory& p = tr.phases[k];
+    const Eigen::Index P = p.t.size();
+    if (P < 1 || p.x.rows() != problem.num_states(k) || p.x.cols() != P ||
+        p.u.rows() != problem.num_controls(k) || p.u.cols() != P)
+      return "phase " + std::to_string(k) + " of the trajectory does not fit the problem";
+    if (!p.x.allFinite() || !p.u.allFinite() || !p.t.allFinite())
+      return "phase " + std::to_string(k) + " of the trajectory has NaN or Inf states or controls";
+  }
+  return "";
+}
+
+void check_events(const OcpProblem& problem, const OcpTrajectory& tr, const VerifyTolerances& tol,
+                  Verification* v) {
+  double worst = 0.0;
+  std::string where = "none";
+  for (int e = 0; e < problem.num_events(); ++e) {
+    const ScaledEvent ev(problem, e);
+    Eigen::VectorXd xm, xp;
+    event_states(tr, e, &xm, &xp);
+    const Eigen::VectorXd sm = e > 0 ? Eigen::VectorXd(xm.cwiseQuotient(problem.state_scale(e - 1))) : xm;
+    const Eigen::VectorXd sp = e < problem.num_phases() ? Eigen::VectorXd(xp.cwiseQuotient(problem.state_scale(e))) : xp;
+    EventEvaluation out;
+    ev.evaluate(tr.event_times(e) / problem.time_scale(), sm, sp, DerivativeOrder::kValue, 1.0,
+                nullptr, &out);
+    for (Eigen::Index i = 0; i < out.psi.size(); ++i) {
+      const double a = std::isfinite(out.psi(i)) ? std::abs(out.psi(i)) : INFINITY;
+      if (a >= worst) {
+        worst = a;
+        where = problem.event_name(e) + " psi[" + std::to_string(i) + "]";
+      }
+    }
+  }
+  add(v, "event_residual", worst, tol.event_residual, "largest at " + where + " (scaled)");
+}
+
+void check_path_and_bounds(const OcpProblem& problem, const OcpTrajectory& tr,
+                           const VerifyTolerances& tol, Verification* v) {
+  double g_worst = -INFINITY, b_worst = 0.0;
+  std::string g_where = "none", b_where = "none";
+  bool any_g = false, any_b = false;
+  for (int k = 0; k < problem.num_phases(); ++k) {
+    const PhaseModel& m = problem.phase(k);
+    const PhaseOptions& o = problem.phase_options(k);
+    const PhaseTrajectory& p = tr.phases[k];
+    any_b = any_b || o.state_lower.size() || o.state_upper.size() || o.control_lower.size() ||
+            o.control_upper.size();
+    for (Eigen::Index j = 0; j < p.t.size(); ++j) {
+      if (m.num_path_constraints() > 0) {
+        any_g = true;
+        PhaseEvaluation e;
+        m.evaluate(p.t(j), p.x.col(j), p.u.col(j), problem.parameters(), DerivativeOrder::kValue,
+                   PhaseVariables::kAll, nullptr, &e);
+        for (Eigen::Index i = 0; i < e.g.size(); ++i) {
+          const double g = std::isfinite(e.g(i)) ? e.g(i) : INFINITY;
+          if (g > g_worst) {
+            g_worst = g;
+            g_where = "phase " + std::to_string(k) + " g[" + std::to_string(i) + "] at t = " + fmt("%.6g s", p.t(j));
+          }
+        }
+      }
+      auto bound = [&](const Eigen::VectorXd& lo, const Eigen::VectorXd& hi, const Eigen::VectorXd& x,
+                       const char* what) {
+        for (Eigen::Index i = 0; i < x.size(); ++i) {
+          double viol = 0.0;
+          if (lo.size() && std::isfinite(lo(i))) viol = std::max(viol, (lo(i) - x(i)) / (1.0 + std::abs(lo(i))));
+          if (hi.size() && std::isfinite(hi(i))) viol = std::max(viol, (x(i) - hi(i)) / (1.0 + std::abs(hi(i))));
+          if (viol > b_worst) {
+            b_worst = viol;
+            b_where = "phase " + std::to_string(k) + " " + what + "[" + std::to_string(i) + "] at t = " + fmt("%.6g s", p.t(j));
+          }
+        }
+      };
+      bound(o.state_lower, o.state_upper, p.x.col(j), "x");
+      bound(o.control_lower, o.control_upper, p.u.col(j), "u");
+    }
+  }
+  if (any_g) add(v, "path_constraints", g_worst, tol.path_constraint, "largest g at " + g_where);
+  if (any_b) add(v, "bounds", b_worst, tol.bound, "largest violation at " + b_where);
+}
+
+// ∂f/∂t and ∂L/∂t vanish at every point: H̃ is then constant along the phase.
+bool autonomous(const OcpProblem& problem, int k, const PhaseTrajectory& p) {
+  const PhaseModel& m = problem.phase(k);
+  const int n = m.num_states(), nu = m.num_controls();
+  for (Eigen::Index j = 0; j < p.t.size(); ++j) {
+    PhaseEvaluation e;
+    m.evaluate(p.t(j), p.x.col(j), p.u.col(j), problem.parameters(), DerivativeOrder::kFirst,
+               PhaseVariables::kAll, nullptr, &e);
+    const double scale = 1.0 + e.f.cwiseAbs().maxCoeff() + std::abs(e.L);
+    if (e.df.col(n + nu).cwiseAbs().maxCoeff() > 1e-12 * scale || std::abs(e.dL(n + nu)) > 1e-12 * scale)
+      return false;
+  }
+  return true;
+}
+
+void check_hamiltonian(const OcpProblem& problem, const OcpTrajectory& tr, const VerifyTolerances& tol,
+                       Verification* v) {
+  const int N = problem.num_phases();
+  for (int k = 0; k < N; ++k)
+    if (!finite_all(tr.phases[k].H)) return;  // no Hamiltonian (direct path): nothing to check
+  double spread = 0.0;
+  std::string spread_where = "no autonomous phase";
+  for (int k = 0; k < N; ++k) {
+    const PhaseTrajectory& p = tr.phases[k];
+    if (!autonomous(problem, k, p)) continue;
+    const double s = p.H.maxCoeff() - p.H.minCoeff();
+    if (s >= spread) {
+      spread = s;
+      spread_where = "phase " + std::to_string(k) + " (" + problem.phase_options(k).name + ")";
+    }
+  }
+  add(v, "hamiltonian_spread", spread, tol.hamiltonian_spread,
+      "largest max - min of scaled H in " + spread_where);
+  // Transversality at every free event time, from the trajectory's own H
+  // and the event multipliers (independent of how the solver wrote it).
+  const bool have_nu = static_cast<int>(tr.multipliers.size()) == problem.num_events();
+  double worst = 0.0;
+  std::string where = "no free event time";
+  bool any = false;
+  for (int e = 0; e <= N && have_nu; ++e) {
+    if (!problem.event_time(e).free) continue;
+    any = true;
+    const ScaledEvent ev(problem, e);
+    Eigen::VectorXd xm, xp;
+    event_states(tr, e, &xm, &xp);
+    if (e > 0) xm = xm.cwiseQuotient(problem.state_scale(e - 1));
+    if (e < N) xp = xp.cwiseQuotient(problem.state_scale(e));
+    EventEvaluation out;
+    const Eigen::VectorXd& nu = tr.multipliers[e];
+    if (nu.size() != ev.num_constraints()) continue;
+    ev.evaluate(tr.event_times(e) / problem.time_scale(), xm, xp, DerivativeOrder::kFirst, 1.0, &nu, &out);
+    const double dPhi_dt = out.dphi(0) + nu.dot(out.dpsi.col(0));
+    const double Hm = e > 0 ? tr.phases[e - 1].H(tr.phases[e - 1].H.size() - 1) : 0.0;
+    const double Hp = e < N ? tr.phases[e].H(0) : 0.0;
+    const double r = std::abs(Hm - Hp + dPhi_dt);
+    if (!(r <= worst)) {
+      worst = std::isfinite(r) ? r : INFINITY;
+      where = problem.event_name(e);
+    }
+  }
+  if (any) add(v, "transversality", worst, tol.transversality, "largest at " + where);
+  // Legendre–Clebsch on the controls off their bounds.
+  double curvature = INFINITY;
+  std::string cwhere = "every control at a bound";
+  for (int k = 0; k < N; ++k) {
+    const PhaseTrajectory& p = tr.phases[k];
+    for (Eigen::Index j = 0; j < p.Huu_min.size(); ++j)
+      if (p.Huu_min(j) < curvature || std::isnan(p.Huu_min(j))) {
+        curvature = p.Huu_min(j);
+        cwhere = "phase " + std::to_string(k) + " at t = " + fmt("%.6g s", p.t(j));
+      }
+  }
+  bool controls = false;
+  for (int k = 0; k < N; ++k) controls = controls || problem.num_controls(k) > 0;
+  if (controls && std::isfinite(curvature)) {
+    // Reported as "−curvature ≤ −min": the check passes when H_uu exceeds the minimum.
+    VerificationCheck c{"legendre_clebsch", curvature, tol.min_curvature, curvature > tol.min_curvature,
+                        "smallest eigenvalue of scaled H_uu (must exceed the threshold), at " + cwhere};
+    v->checks.push_back(std::move(c));
+  }
+}
+
+void check_resimulation(const OcpProblem& problem, const OcpTrajectory& tr, const VerifyTolerances& tol,
+                        Verification* v) {
+  const int N = problem.num_phases();
+  Eigen::VectorXd x = tr.phases[0].x.col(0);
+  double worst = 0.0, g_worst = -INFINITY;
+  std::string where = "none", g_where = "none", failure;
+  bool any_g = false;
+  v->resimulated.assign(N, {});
+  v->resimulated_end_states.assign(N, {});
+  for (int k = 0; k < N && failure.empty(); ++k) {
+    const PhaseModel& m = problem.phase(k);
+    const PhaseTrajectory& p = tr.phases[k];
+    const Eigen::VectorXd D = problem.state_scale(k);
+    if (k > 0) {
+      // Through the event's jump: x⁺ from ψ(t, x⁻, x⁺) = 0 given x⁻.
+      std::string why;
+      Eigen::VectorXd xp = p.x.col(0);
+      if (!solve_event_jump(problem, k, tr.event_times(k), x, &xp, &why)) {
+        failure = "jump at " + problem.event_name(k) + ": " + why;
+        break;
+      }
+      x = xp;
+    }
+    const double t0 = tr.event_times(k), t1 = tr.event_times(k + 1);
+    const ControlHistory u(problem, k, p);
+    PhaseTrajectory& dense = v->resimulated[k];
+    const int P = std::max(2, tol.resimulation_points_per_phase);
+    std::vector<double> times;
+    for (int i = 1; i < P; ++i) times.push_back(t0 + (t1 - t0) * i / (P - 1));
+    Eigen::VectorXd xs = x.cwiseQuotient(D);
+    if (t1 > t0) {
+      const OdeRhs rhs = [&](double t, const Eigen::VectorXd& z, Eigen::VectorXd& dz) {
+        PhaseEvaluation e;
+        m.evaluate(t, z.cwiseProduct(D), u(t), problem.parameters(), DerivativeOrder::kValue,
+                   PhaseVariables::kAll, nullptr, &e);
+        dz = e.f.cwiseQuotient(D);
+        return true;
+      };
+      OdeOptions o;
+      o.rtol = tol.resimulation_rtol;
+      o.atol = tol.resimulation_atol;
+      o.max_steps = 1000000;
+      // Stop at every trajectory point: the control interpolant's knots.
+      o.discontinuities.assign(p.t.data(), p.t.data() + p.t.size());
+      const OdeResult r = integrate(rhs, t0, xs, times, o);
+      if (r.status != Status::kConverged) {
+        failure = "phase " + std::to_string(k) + ": " + r.message;
+        break;
+      }
+      dense.t.resize(P);
+      dense.x.resize(x.size(), P);
+      dense.u.resize(m.num_controls(), P);
+      dense.t(0) = t0;
+      dense.x.col(0) = x;
+      for (int i = 1; i < P; ++i) {
+        dense.t(i) = r.times[i - 1];
+        dense.x.col(i) = r.states[i - 1].cwiseProduct(D);
+      }
+      for (int i = 0; i < P; ++i) dense.u.col(i) = u(dense.t(i));
+      xs = r.states.back();
+    }
+    x = xs.cwiseProduct(D);
+    v->resimulated_end_states[k] = x;
+    const Eigen::VectorXd err = (x - p.x.col(p.x.cols() - 1)).cwiseQuotient(D).cwiseAbs();
+    Eigen::Index i = 0;
+    const double e = err.size() ? err.maxCoeff(&i) : 0.0;
+    if (!(e <= worst)) {
+      worst = std::isfinite(e) ? e : INFINITY;
+      where = "end of phase " + std::to_string(k) + ", " + problem.state_name(k, static_cast<int>(i)) +
+              " off by " + fmt("%.4g", x(i) - p.x(i, p.x.cols() - 1));
+    }
+    if (m.num_path_constraints() > 0) {
+      any_g = true;
+      dense.g.resize(m.num_path_constraints(), dense.t.size());
+      for (Eigen::Index j = 0; j < dense.t.size(); ++j) {
+        PhaseEvaluation pe;
+        m.evaluate(dense.t(j), dense.x.col(j), dense.u.col(j), problem.parameters(), DerivativeOrder::kValue,
+                   PhaseVariables::kAll, nullptr, &pe);
+        dense.g.col(j) = pe.g;
+        for (Eigen::Index c = 0; c < pe.g.size(); ++c)
+          if (pe.g(c) > g_worst || std::isnan(pe.g(c))) {
+            g_worst = std::isnan(pe.g(c)) ? INFINITY : pe.g(c);
+            g_where = "phase " + std::to_string(k) + " g[" + std::to_string(c) + "] at t = " + fmt("%.6g s", dense.t(j));
+          }
+      }
+    }
+  }
+  if (!failure.empty()) {
+    add(v, "resimulation", INFINITY, tol.resimulation, "re-simulation failed: " + failure);
+    return;
+  }
+  add(v, "resimulation", worst, tol.resimulation,
+      "largest phase-end state error over the state scale, at " + where);
+  if (any_g)
+    add(v, "resimulated_path_constraints", g_worst, tol.resimulated_path_constraint,
+        "largest g on the dense re-simulation at " + g_where);
+}
+
+}  // namespace
+
+bool VerifyTolerances::validate(std::string* why) const {
+  const double values[] = {event_residual, hamiltonian_spread, transversality, path_constraint, bound,
+                           resimulation,   resimulation_rtol,  resimulation_atol,
+                           resimulated_path_constraint};
+  for (double t : values)
+    if (!(std::isfinite(t) && t > 0)) {
+      if (why) *why = "verification tolerances must be positive and finite";
+      return false;
+    }
+  if (!std::isfinite(min_curvature)) {
+    if (why) *why = "min_curvature must be finite";
+    return false;
+  }
+  if (resimulation_points_per_phase < 2) {
+    if (why) *why = "resimulation_points_per_phase must be at least 2";
+    return false;
+  }
+  return true;
+}
+
+std::string Verification::failures() const {
+  std::ostringstream s;
+  for (const VerificationCheck& c : checks) {
+    if (c.passed) continue;
+    if (s.tellp() > 0) s << "; ";
+    s << c.name << " " << c.value << (c.name == "legendre_clebsch" ? " <= " : " > ") << c.threshold
+      << " (" << c.detail << ")";
+  }
+  return s.str();
+}
+
+const VerificationCheck* Verification::find(const std::string& name) const {
+  for (const VerificationCheck& c : checks)
+    if (c.name == name) return &c;
+  return nullptr;
+}
+
+Verification verify(const OcpProblem& problem, const OcpTrajectory& trajectory,
+                    const VerifyTolerances& tolerances) {
+  Verification v;
+  std::string why = problem.validate();
+  if (why.empty() && !tolerances.validate(&why)) why = "invalid tolerances: " + why;
+  if (why.empty()) why = check_shape(problem, trajectory);
+  if (why.empty() && !trajectory.ok) why = "the trajectory is not usable: " + trajectory.error;
+  if (!why.empty()) {
+    v.checks.push_back({"trajectory", INFINITY, 0.0, false, why});
+    return v;
+  }
+  check_events(problem, trajectory, tolerances, &v);
+  check_path_and_bounds(problem, trajectory, tolerances, &v);
+  if (tolerances.check_hamiltonian) check_hamiltonian(problem, trajectory, tolerances, &v);
+  if (tolerances.check_resimulation) check_resimulation(problem, trajectory, tolerances, &v);
+  v.passed = std::all_of(v.checks.begin(), v.checks.end(), [](const VerificationCheck& c) { return c.passed; });
+  return v;
+}
+
+void evaluate_along(const OcpProblem& problem, OcpTrajectory* tr) {
+  tr->parameters = problem.parameters();
+  for (int k = 0; k < problem.num_phases() && k < static_cast<int>(tr->phases.size()); ++k) {
+    const PhaseModel& m = problem.phase(k);
+    PhaseTrajectory& p = tr->phases[k];
+    const int ng = m.num_path_constraints();
+    p.g.resize(ng, p.t.size());
+    for (Eigen::Index j = 0; j < p.t.size() && ng > 0; ++j) {
+      PhaseEvaluation e;
+      m.evaluate(p.t(j), p.x.col(j), p.u.col(j), problem.parameters(), DerivativeOrder::kValue,
+                 PhaseVariables::kAll, nullptr, &e);
+      p.g.col(j) = e.g;
+    }
+  }
+  // Physical ν from the scaled multipliers: ν = J ν̃ / C.
+  if (static_cast<int>(tr->multipliers.size()) == problem.num_events()) {
+    tr->nu.resize(problem.num_events());
+    for (int e = 0; e < problem.num_events(); ++e)
+      tr->nu[e] = problem.cost_scale() * tr->multipliers[e].cwiseQuotient(problem.constraint_scale(e));
+  }
+}
+
+}  // namespace libopt
