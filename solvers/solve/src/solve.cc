@@ -1,6 +1,7 @@
 // The one-call strategy (see libopt/solve.h).
 #include "libopt/solve.h"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <memory>
@@ -145,8 +146,27 @@ void finish(const OcpProblem& problem, SolveResult* r, Clock::time_point start) 
                                                                     : problem.parameter(free[i]).value;
 }
 
+// How bad the worst failed check is: a solution that misses a constraint
+// (events, path, bounds) is worse than one that is feasible but not
+// accurate enough (re-simulation), which is worse than one failing only an
+// optimality check (Hamiltonian, Legendre–Clebsch).
+int severity(const Verification& v) {
+  if (v.passed) return 0;
+  int worst = 0;
+  for (const VerificationCheck& c : v.checks) {
+    if (c.passed) continue;
+    int s = 1;
+    if (c.name == "resimulation" || c.name == "resimulated_path_constraints") s = 2;
+    if (c.name == "event_residual" || c.name == "path_constraints" || c.name == "bounds") s = 3;
+    if (c.name == "trajectory") s = 4;
+    worst = std::max(worst, s);
+  }
+  return worst;
+}
+
 // Takes a candidate: verifies it and makes it the result if it is the first
-// verified one (or the first candidate at all).
+// verified one, the first candidate at all, or less severely wrong than the
+// unverified one held so far.
 bool accept(const OcpProblem& problem, const std::string& method, OcpTrajectory trajectory, double objective,
             const VerifyTolerances& tol, Run& run, SolveResult* r, bool* have) {
   const auto t0 = Clock::now();
@@ -154,7 +174,7 @@ bool accept(const OcpProblem& problem, const std::string& method, OcpTrajectory 
   SolveStep step{"verify (" + method + ")", v.passed ? Status::kConverged : Status::kUnverified,
                  v.passed ? "every check passed" : v.failures(), 0, 0, 0, 0, seconds_since(t0)};
   run.add(step);
-  if (v.passed || !*have) {
+  if (v.passed || !*have || severity(v) < severity(r->verification)) {
     r->method = method;
     r->trajectory = std::move(trajectory);
     r->objective = objective;
