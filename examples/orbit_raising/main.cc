@@ -1,19 +1,15 @@
 // orbit_raising: the Bryson & Ho maximum-radius orbit transfer, solved
-// through the public API — state the problem once, generate the indirect
-// MPBVP, solve it with a chosen back-end, report.
+// through the public API — state the problem once, solve it with
+// libopt::solve on a chosen back-end (verified), report.
 //
 //   orbit_raising [--method collocation|shooting|direct] [--threads N] [--config FILE] [--output DIR]
-#include <chrono>
 #include <cmath>
 
 #include "driver/cli.h"
 #include "driver/output.h"
 #include "driver/plot.h"
-#include "libopt/indirect.h"
 #include "libopt/problems/orbit_raising.h"
-#include "libopt/solvers/collocation.h"
-#include "libopt/solvers/direct.h"
-#include "libopt/solvers/shooting.h"
+#include "libopt/solve.h"
 
 using namespace libopt;
 
@@ -43,12 +39,18 @@ Settings read_settings(driver::Config& config) {
 }
 
 // A guess with no costate information beyond a constant: the problem's
-// linear spiral outwards.
-MpbvpSolution initial_guess(const IndirectMpbvp& bvp, const Settings& s) {
-  PhaseGuess g;
-  static_cast<StateGuess&>(g) = orbit_raising::spiral_state_guess(s.problem, s.guess_nodes);
-  g.lambda = Eigen::Vector4d(-1.0, 0.0, -1.0, -1.0);
-  return bvp.make_guess({g});
+// linear spiral outwards, λ̃ = (−1, 0, −1, −1) (physical: the cost scale is 1).
+Guess initial_guess(const OcpProblem& problem, const Settings& s) {
+  const StateGuess spiral = orbit_raising::spiral_state_guess(s.problem, s.guess_nodes);
+  GuessPhase g;
+  g.tau = spiral.tau;
+  g.x = spiral.x;
+  const Eigen::VectorXd lambda =
+      problem.cost_scale() * Eigen::Vector4d(-1.0, 0.0, -1.0, -1.0).cwiseQuotient(problem.state_scale(0));
+  g.lambda = lambda.replicate(1, g.x.cols());
+  Guess out;
+  out.phases = {g};
+  return out;
 }
 
 }  // namespace
@@ -67,68 +69,38 @@ int main(int argc, char** argv) {
     driver::Config config = driver::load_config(common);
     const Settings settings = read_settings(config);
 
-    const auto start = std::chrono::steady_clock::now();
-    IndirectMpbvp bvp(orbit_raising::make_problem(settings.problem));
-    // The same MPBVP, either back-end.
-    Status status;
-    std::string message, report;
-    int iterations;
-    double boundary_residual;
-    MpbvpSolution solution;
-    OcpTrajectory trajectory;
-    if (method == "direct") {
-      // The same statement transcribed for Ipopt; its costate estimates are
-      // reported where the indirect methods report the exact costates.
-      const std::vector<StateGuess> guess = {
-          orbit_raising::spiral_state_guess(settings.problem, settings.guess_nodes)};
-      const DirectResult r = solve_direct(bvp.problem(), &guess, DirectOptions());
-      status = r.status;
-      message = r.summary.message;
-      report = r.summary.brief_report();
-      iterations = r.summary.iterations;
-      boundary_residual = r.summary.constraint_violation;
-      trajectory = to_trajectory(r);
-    } else if (method == "shooting") {
-      ShootingOptions options;
-      options.segments_per_phase = settings.segments;
-      options.threads = threads;
-      const ShootingResult r = solve_shooting(bvp, initial_guess(bvp, settings), options);
-      status = r.summary.status;
-      message = r.summary.message;
-      report = r.summary.brief_report();
-      iterations = r.summary.iterations;
-      boundary_residual = std::max(r.summary.boundary_residual, r.summary.matching_residual);
-      solution = r.solution;
-    } else {
-      CollocationOptions options;
-      options.residual_tolerance = settings.residual_tolerance;
-      const CollocationResult r = solve_collocation(bvp, initial_guess(bvp, settings), options);
-      status = r.summary.status;
-      message = r.summary.message;
-      report = r.summary.brief_report();
-      iterations = r.summary.newton_iterations;
-      boundary_residual = r.summary.boundary_residual;
-      solution = r.solution;
-    }
-    if (method != "direct") trajectory = bvp.trajectory(solution);
-    const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-
-    const bool solved = status == Status::kConverged && trajectory.ok;
-    const auto& phase = trajectory.phases[0];
-    const double r_final = phase.x(0, phase.x.cols() - 1);
-    driver::say(common, report);
-    driver::say(common, "r(t_f) = " + std::to_string(r_final));
+    // One statement, one call: the back-end is an option.
+    const OcpProblem problem = orbit_raising::make_problem(settings.problem);
+    SolveOptions options;
+    parse_solve_method(method, &options.method);
+    options.collocation.residual_tolerance = settings.residual_tolerance;
+    options.shooting.segments_per_phase = settings.segments;
+    options.shooting.threads = threads;
+    const Guess guess = initial_guess(problem, settings);
+    const SolveResult result = solve(problem, options, &guess);
+    const OcpTrajectory& trajectory = result.trajectory;
+    const bool has_trajectory = !trajectory.phases.empty();
+    const bool solved = result.status == Status::kConverged;
+    driver::say(common, result.brief_report());
+    if (!solved) driver::say(common, result.message);
+    const PhaseTrajectory empty;
+    const PhaseTrajectory& phase = has_trajectory ? trajectory.phases[0] : empty;
+    // Values of a solution only: a failed solve reports none (null), never
+    // the guess's.
+    const nlohmann::json r_final = has_trajectory ? nlohmann::json(phase.x(0, phase.x.cols() - 1)) : nlohmann::json();
+    const VerificationCheck* events = result.verification.find("event_residual");
+    if (has_trajectory) driver::say(common, "r(t_f) = " + std::to_string(phase.x(0, phase.x.cols() - 1)));
 
     nlohmann::json summary = {
-        {"status", solved ? "converged"
-                          : to_string(status == Status::kConverged ? Status::kUnverified : status)},
-        {"message", trajectory.ok ? message : trajectory.error},
+        {"status", to_string(result.status)},
+        {"message", result.message},
         {"method", method},
         {"r_final", r_final},
-        {"iterations", iterations},
+        {"iterations", result.iterations()},
         {"mesh_points", phase.t.size()},
-        {"boundary_residual_max", boundary_residual},
-        {"wall_time_s", wall},
+        {"boundary_residual_max", events ? nlohmann::json(events->value) : nlohmann::json()},
+        {"verified", result.verified},
+        {"wall_time_s", result.wall_time_s},
     };
     driver::CsvTable csv({"t", "r", "theta", "u", "v", "phi_deg", "lambda_r", "lambda_theta",
                           "lambda_u", "lambda_v", "H"});
@@ -142,9 +114,9 @@ int main(int argc, char** argv) {
     }
     driver::OutputFiles files(common.output);
     files.add_json("summary.json", summary);
-    files.add_csv("trajectory.csv", csv);
+    if (has_trajectory) files.add_csv("trajectory.csv", csv);
     files.commit();
-    if (!common.no_plots) {
+    if (has_trajectory && !common.no_plots) {
       const std::string why = driver::render_plots(
           common.output,
           {{"trajectory.png", "Bryson & Ho orbit transfer (" + method + ")", 2,

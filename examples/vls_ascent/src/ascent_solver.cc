@@ -3,16 +3,12 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
-#include <memory>
 #include <sstream>
 
 #include "libopt/problems/vls/guess.h"
 #include "libopt/relaxation.h"
-#include "libopt/solvers/collocation.h"
-#include "libopt/solvers/continuation.h"
-#include "libopt/solvers/direct.h"
-#include "libopt/solvers/shooting.h"
-#include "resimulation.h"
+#include "libopt/solve.h"
+#include "dynamic_pressure.h"
 
 namespace vls_ascent {
 
@@ -27,97 +23,38 @@ std::string fmt(const char* f, double a, double b = 0, double c = 0) {
   return buffer;
 }
 
-// Defect tolerance while exploring (continuation steps, feasibility
-// boundary): coarse meshes are enough there; the answer is refined after.
-constexpr double kExploreTolerance = 1e-5;
-
 void say(const SolveOptions& o, const std::string& line) {
   if (o.progress) o.progress(line);
 }
 
-// Cold start: the problem's state guess, costates a constant.
-MpbvpSolution cold_guess(const IndirectMpbvp& bvp, const Configuration& c, int nodes) {
-  const std::vector<StateGuess> states = vls::initial_state_guess(c, bvp.problem(), nodes);
-  std::vector<PhaseGuess> guesses;
-  for (const StateGuess& s : states) {
-    PhaseGuess g;
-    g.tau = s.tau;
-    g.x = s.x;
-    g.lambda = (Eigen::VectorXd(5) << -1.0, 0.0, -1.0, -1.0, 0.0).finished();
-    guesses.push_back(g);
+// Defect tolerance while exploring the feasibility boundary: coarse meshes
+// are enough there.
+constexpr double kExploreTolerance = 1e-5;
+
+// The driver's settings as options of the one-call solve.
+libopt::SolveOptions solve_options(const SolveOptions& o) {
+  libopt::SolveOptions s;
+  if (!parse_solve_method(o.method, &s.method) || s.method == SolveMethod::kAuto)
+    throw std::invalid_argument("unknown method '" + o.method + "'");
+  s.guess_points = o.guess_nodes;
+  s.collocation.residual_tolerance = o.residual_tolerance;
+  s.collocation.newton.max_iterations = 40;
+  s.shooting.segments_per_phase = o.shooting_segments;
+  s.shooting.threads = o.threads;
+  s.direct.nodes = 21;
+  if (o.problem.max_dynamic_pressure_pa > 0) {
+    // With a dynamic-pressure cap the optimum has a state-constrained arc
+    // whose corners the error estimate resolves only slowly: refinement
+    // would run on to the node limit for minutes. Solve on a fixed, finer
+    // mesh instead; the re-simulation of the control judges the accuracy.
+    s.direct.nodes = 41;
+    s.direct.mesh_refinement = false;
   }
-  return bvp.make_guess(guesses);
-}
-
-// Every solve of one solve_ascent call adds its evaluation counts here
-// (the benchmark harness reports them).
-thread_local Evaluations* evaluations = nullptr;
-
-void count(std::int64_t rhs, std::int64_t jacobian, std::int64_t hessian = 0) {
-  if (!evaluations) return;
-  evaluations->rhs += rhs;
-  evaluations->jacobian += jacobian;
-  evaluations->hessian += hessian;
-}
-
-CorrectorResult collocate(const Mpbvp& problem, const MpbvpSolution& guess, double tolerance) {
-  CollocationOptions options;
-  options.residual_tolerance = tolerance;
-  options.newton.max_iterations = 40;
-  const CollocationResult r = solve_collocation(problem, guess, options);
-  count(r.summary.rhs_evaluations, r.summary.jacobian_evaluations);
-  return {r.summary.status, r.summary.message, r.solution, r.summary.newton_iterations};
-}
-
-struct Reached {
-  CorrectorResult result;
-  std::string strategy;
-  int steps = 0;
-  std::shared_ptr<IndirectMpbvp> bvp;
-};
-
-// The optimum of `c`: collocation from the cold start, else continuation
-// from the vacuum problem (aerodynamic forces scaled by s).
-Reached reach_optimum(const Configuration& c, const vls::AscentOptions& problem_options,
-                      const SolveOptions& o) {
-  Reached out;
-  out.bvp = std::make_shared<IndirectMpbvp>(vls::make_problem(c, problem_options));
-  const MpbvpSolution guess = cold_guess(*out.bvp, c, o.guess_nodes);
-  out.result = collocate(*out.bvp, guess, o.residual_tolerance);
-  out.strategy = "collocation from the cold-start guess";
-  say(o, "cold start: " + to_string(out.result.status) + " (" + out.result.message + ")");
-  if (out.result.status == Status::kConverged) return out;
-
-  say(o, "continuation from the vacuum problem (aerodynamic forces scaled by s)");
-  const MpbvpFamily family = [&](double s) {
-    Configuration cs = c;
-    cs.aero_scale = s * c.aero_scale;
-    return std::make_shared<IndirectMpbvp>(vls::make_problem(cs, problem_options));
-  };
-  ContinuationOptions co;
-  co.initial_step = 0.25;
-  co.progress = [&](const ContinuationProgress& p) {
-    say(o, fmt("  s = %.6f  step %.2e  ", p.s, p.step) + (p.accepted ? "accepted" : "rejected") +
-               fmt("  (%g Newton iterations)", p.iterations));
+  s.progress = [&o](const SolveProgress& p) {
+    say(o, p.step + ": " + p.message);
     return true;
   };
-  const Corrector corrector = [&](const Mpbvp& p, const MpbvpSolution& g) {
-    return collocate(p, g, kExploreTolerance);
-  };
-  Configuration vacuum = c;
-  vacuum.aero_scale = 0.0;
-  IndirectMpbvp vacuum_bvp(vls::make_problem(vacuum, problem_options));
-  const ContinuationResult cr =
-      continue_solution(family, corrector, cold_guess(vacuum_bvp, c, o.guess_nodes), 0.0, 1.0, co);
-  out.steps = cr.summary.accepted_steps + cr.summary.rejected_steps;
-  out.result = {cr.summary.status, cr.summary.message, cr.solution, cr.summary.corrector_iterations};
-  out.strategy = "continuation in the aerodynamic forces from the vacuum problem";
-  if (out.result.status != Status::kConverged) return out;
-  // Refine the continuation's end point to the requested tolerance.
-  const int explored = out.result.iterations;
-  out.result = collocate(*out.bvp, out.result.solution, o.residual_tolerance);
-  out.result.iterations += explored;
-  return out;
+  return s;
 }
 
 double last_stage_propellant_used(const OcpTrajectory& tr) {
@@ -125,47 +62,93 @@ double last_stage_propellant_used(const OcpTrajectory& tr) {
   return last.x(4, 0) - last.x(4, last.x.cols() - 1);
 }
 
-Verification verify(const Configuration& c, const IndirectMpbvp& bvp, const MpbvpSolution& s,
-                    const OcpTrajectory& tr) {
-  Verification v;
-  std::vector<Eigen::VectorXd> ya, yb;
-  for (const auto& p : s.phases) {
-    ya.push_back(p.y.col(0));
-    yb.push_back(p.y.col(p.y.cols() - 1));
+// The strategy's steps in words, and the evaluation counts of a result.
+std::string strategy_of(const libopt::SolveResult& r) {
+  std::string s;
+  for (const SolveStep& step : r.steps) {
+    if (step.method.rfind("verify", 0) == 0) continue;
+    s += (s.empty() ? "" : ", then ") + step.method;
   }
-  Eigen::VectorXd g;
-  std::string error;
-  v.boundary_residual_max = bvp.boundary(ya, yb, s.parameters, g, nullptr, &error)
-                                ? g.cwiseAbs().maxCoeff()
-                                : INFINITY;
-  v.hamiltonian_max_abs = tr.max_abs_hamiltonian;
-  v.min_hamiltonian_curvature = tr.min_hamiltonian_curvature;
-  const ResimulationError re = resimulate(c, bvp.problem(), tr);
-  v.resimulation_error_r_m = re.r_m;
-  v.resimulation_error_u_mps = re.u_mps;
-  v.resimulation_error_v_mps = re.v_mps;
-  v.last_stage_propellant_used_kg = last_stage_propellant_used(tr);
+  return s;
+}
+
+void count(const libopt::SolveResult& r, AscentResult* out) {
+  out->iterations += r.iterations();
+  out->evaluations.rhs += r.function_evaluations();
+  out->evaluations.jacobian += r.jacobian_evaluations();
+  out->evaluations.hessian += r.hessian_evaluations();
+  for (const SolveStep& step : r.steps)
+    if (step.method.find("homotopy") != std::string::npos) ++out->continuation_steps;
+}
+
+// The library's verification in the driver's terms, plus the VLS checks:
+// the last stage burns no more propellant than it has, and the peak
+// dynamic pressure (on the points and on the dense re-simulation).
+Verification vls_verification(const Configuration& c, const libopt::SolveResult& r) {
+  Verification v;
+  const libopt::Verification& lv = r.verification;
+  if (const VerificationCheck* e = lv.find("event_residual")) v.boundary_residual_max = e->value;
+  v.hamiltonian_max_abs = r.trajectory.max_abs_hamiltonian;
+  v.min_hamiltonian_curvature = r.trajectory.min_hamiltonian_curvature;
+  if (!lv.resimulated_end_states.empty() && lv.resimulated_end_states.back().size() == 5) {
+    const Eigen::VectorXd& x = lv.resimulated_end_states.back();
+    v.resimulation_error_r_m = x(0) - c.mission.target_radius_m;
+    v.resimulation_error_u_mps = x(2);
+    v.resimulation_error_v_mps = x(3) - std::sqrt(c.environment.mu / c.mission.target_radius_m);
+  }
+  v.last_stage_propellant_used_kg = last_stage_propellant_used(r.trajectory);
   v.last_stage_propellant_kg = c.stages.back().propellant_kg;
-  v.max_dynamic_pressure_pa = max_dynamic_pressure(c, tr);
+  v.max_dynamic_pressure_pa = max_dynamic_pressure(c, r.trajectory);
+  for (const PhaseTrajectory& dense : lv.resimulated)
+    for (Eigen::Index j = 0; j < dense.x.cols(); ++j)
+      v.max_dynamic_pressure_pa = std::max(v.max_dynamic_pressure_pa, dynamic_pressure(c, dense.x.col(j)));
   std::ostringstream f;
-  if (!tr.ok) f << "trajectory: " << tr.error << "; ";
-  if (!re.ok) f << "re-simulation failed: " << re.message << "; ";
-  if (!(v.boundary_residual_max <= 1e-8)) f << fmt("boundary residual %.2e > 1e-8; ", v.boundary_residual_max);
-  if (!(v.hamiltonian_max_abs <= 1e-6)) f << fmt("max |H| %.2e > 1e-6; ", v.hamiltonian_max_abs);
-  if (!(v.min_hamiltonian_curvature > 0)) f << "H_bb not positive everywhere; ";
-  if (!(std::abs(re.r_m) <= 100.0)) f << fmt("re-simulated radius misses by %.1f m; ", re.r_m);
-  if (!(std::abs(re.u_mps) <= 0.1 && std::abs(re.v_mps) <= 0.1))
-    f << fmt("re-simulated velocity misses by (%.3f, %.3f) m/s; ", re.u_mps, re.v_mps);
+  if (!lv.passed) f << lv.failures() << "; ";
+  if (v.last_stage_propellant_used_kg > v.last_stage_propellant_kg * (1.0 + 1e-9))
+    f << fmt("the last stage burns %.1f kg of its %.1f kg; ", v.last_stage_propellant_used_kg,
+             v.last_stage_propellant_kg);
   v.failures = f.str();
   v.passed = v.failures.empty();
   return v;
 }
 
-// Last-stage propellant the minimum-propellant ascent of `c` needs, or
-// NaN when that ascent could not be computed.
-double propellant_needed(const Reached& r) {
-  if (r.result.status != Status::kConverged) return NAN;
-  return last_stage_propellant_used(r.bvp->trajectory(r.result.solution));
+// Status and message of a solved ascent from its verification: an indirect
+// optimum above the dynamic-pressure cap is not the capped problem's.
+void judge(const SolveOptions& o, bool indirect, AscentResult* result) {
+  const double cap = o.problem.max_dynamic_pressure_pa;
+  if (indirect && cap > 0 && result->verification.max_dynamic_pressure_pa > cap * (1.0 + 1e-3)) {
+    // q <= q_max is a state constraint; the indirect path here has no
+    // junction conditions for constrained arcs, so it cannot enforce it.
+    result->status = Status::kUnverified;
+    result->message = fmt("the optimum peaks at a dynamic pressure of %.0f Pa, above the cap of %.0f Pa: ",
+                          result->verification.max_dynamic_pressure_pa, cap) +
+                      "the indirect methods cannot enforce a dynamic-pressure cap (a state path "
+                      "constraint); the direct method can";
+  } else if (result->verification.passed) {
+    result->status = Status::kConverged;
+    result->message = std::string(indirect ? "converged and verified" : "converged (direct) and verified by re-simulation") +
+                      (cap > 0 && indirect ? fmt("; the dynamic-pressure cap of %.0f Pa is inactive", cap) : "");
+  } else {
+    result->status = Status::kUnverified;
+    result->message = "converged but not verified: " + result->verification.failures;
+  }
+}
+
+// The optimum of `c` by the indirect path from the cold start (libopt::solve:
+// collocation, else continuation from the vacuum problem along aero_scale).
+libopt::SolveResult indirect_optimum(const Configuration& c, const SolveOptions& o, double tolerance) {
+  const OcpProblem problem = vls::make_problem(c, o.problem);
+  libopt::SolveOptions s = solve_options(o);
+  s.method = SolveMethod::kCollocation;
+  s.collocation.residual_tolerance = tolerance;
+  const Guess guess = vls::cold_start_guess(c, problem, o.guess_nodes);
+  return libopt::solve(problem, s, &guess);
+}
+
+// The indirect optimum's trajectory converged (verified or not: an
+// unreachable target shows as a bound the optimum violates).
+bool has_indirect_optimum(const libopt::SolveResult& r) {
+  return r.method == "collocation" && !r.trajectory.phases.empty() && r.trajectory.ok;
 }
 
 // The vehicle with its last stage's mass flow scaled from a quarter (at
@@ -177,8 +160,6 @@ Configuration with_last_flow(const Configuration& c, double s) {
   return out;
 }
 
-DirectResult solve_direct_ascent(const Configuration& c, const SolveOptions& o, const OcpProblem& ocp);
-
 // The closest reachable final state: the minimum-violation form of the
 // problem (the orbit-insertion conditions on r, u, v move into the cost as
 // a least-squares penalty in their scaled units, libopt/relaxation.h),
@@ -187,17 +168,24 @@ DirectResult solve_direct_ascent(const Configuration& c, const SolveOptions& o, 
 // control is unique; it moves the closest point by far less than the miss.
 constexpr double kMissObjectiveWeight = 1e-4;
 
-void closest_reachable_state(const Configuration& c, const SolveOptions& o, Reachability& reach) {
+void closest_reachable_state(const Configuration& c, const SolveOptions& o, Reachability& reach,
+                             AscentResult* out) {
   const OcpProblem ocp = vls::make_problem(c, o.problem);
   const OcpProblem relaxed = relax_event_constraints(ocp, ocp.num_events() - 1, {}, kMissObjectiveWeight);
-  const DirectResult d = solve_direct_ascent(c, o, relaxed);
-  reach.closest_status = d.status;
-  reach.closest_message = d.summary.message;
-  if (d.status != Status::kConverged) return;
-  const Eigen::MatrixXd& x = d.phases.back().x;
+  libopt::SolveOptions s = solve_options(o);
+  s.method = SolveMethod::kDirect;
+  s.verify.check_resimulation = false;  // the closest point, not its accuracy, is the evidence
+  Guess guess = vls::cold_start_guess(c, relaxed, o.guess_nodes);
+  const libopt::SolveResult d = libopt::solve(relaxed, s, &guess);
+  count(d, out);
+  const SolveStep& step = d.steps.empty() ? SolveStep{} : d.steps.front();
+  reach.closest_status = d.trajectory.phases.empty() ? d.status : step.status;
+  reach.closest_message = d.trajectory.phases.empty() ? d.message : step.message;
+  if (reach.closest_status != Status::kConverged) return;
+  const Eigen::MatrixXd& x = d.trajectory.phases.back().x;
   const Eigen::Index j = x.cols() - 1;
   reach.closest_converged = true;
-  reach.closest_time_s = d.event_times(d.event_times.size() - 1);
+  reach.closest_time_s = d.trajectory.event_times(d.trajectory.event_times.size() - 1);
   reach.closest_r_m = x(0, j);
   reach.closest_u_mps = x(2, j);
   reach.closest_v_mps = x(3, j);
@@ -207,109 +195,102 @@ void closest_reachable_state(const Configuration& c, const SolveOptions& o, Reac
   reach.miss_v_mps = x(3, j) - std::sqrt(c.environment.mu / c.mission.target_radius_m);
 }
 
-DirectResult solve_direct_ascent(const Configuration& c, const SolveOptions& o, const OcpProblem& ocp) {
-  const std::vector<StateGuess> guess = vls::initial_state_guess(c, ocp, o.guess_nodes);
-  DirectOptions d;
-  d.nodes = 21;
-  if (o.problem.max_dynamic_pressure_pa > 0) {
-    // With a dynamic-pressure cap the optimum has a state-constrained arc
-    // whose corners the error estimate resolves only slowly: refinement
-    // would run on to the node limit for minutes. Solve on a fixed, finer
-    // mesh instead; the re-simulation of the control judges the accuracy.
-    d.nodes = 41;
-    d.mesh_refinement = false;
+// No optimum for the vehicle as given: walk the last stage's mass flow in
+// from the relaxed vehicle (s = 0) and watch the propellant the optimum
+// burns; where it exceeds what the stage has, the vehicle stops reaching
+// the target. Each step warm-starts from the last (libopt::solve with the
+// previous result as its guess); the step grows on success and is halved
+// on failure.
+void flow_boundary(const Configuration& config, const SolveOptions& o, Reachability& reach, AscentResult* out) {
+  say(o, "no optimum for the vehicle as given; continuation in the last stage's mass flow");
+  libopt::SolveOptions s = solve_options(o);
+  s.method = SolveMethod::kCollocation;
+  s.collocation.residual_tolerance = kExploreTolerance;
+  s.verify.check_resimulation = false;
+  libopt::SolveResult last = indirect_optimum(with_last_flow(config, 0.0), o, kExploreTolerance);
+  count(last, out);
+  if (!has_indirect_optimum(last)) return;
+  double s_prev = 0.0, used_prev = last_stage_propellant_used(last.trajectory), step = 0.1;
+  const double k_target = config.stages.back().mass_flow_kgps;
+  while (s_prev < 1.0) {
+    const double s_next = std::min(1.0, s_prev + step);
+    const Configuration cs = with_last_flow(config, s_next);
+    const OcpProblem problem = vls::make_problem(cs, o.problem);
+    const Guess guess = to_guess(problem, last);
+    const libopt::SolveResult r = libopt::solve(problem, s, &guess);
+    count(r, out);
+    ++out->continuation_steps;
+    if (!has_indirect_optimum(r)) {
+      step *= 0.5;
+      if (step < 1e-4) {
+        reach.unreachable = true;
+        reach.evidence =
+            fmt("continuation in the last stage's mass flow found no solution beyond %.3f kg/s (step underflow); ",
+                with_last_flow(config, s_prev).stages.back().mass_flow_kgps) +
+            fmt("the vehicle's flow is %.2f kg/s.", k_target);
+        return;
+      }
+      continue;
+    }
+    const double used = last_stage_propellant_used(r.trajectory);
+    say(o, fmt("  last-stage flow %.3f kg/s: the optimum burns %.1f kg", cs.stages.back().mass_flow_kgps, used));
+    if (used > reach.propellant_available_kg) {
+      // Interpolate the flow at which the optimum burns exactly the load.
+      const double w = (reach.propellant_available_kg - used_prev) / (used - used_prev);
+      const double k_boundary =
+          with_last_flow(config, s_prev + w * (s_next - s_prev)).stages.back().mass_flow_kgps;
+      reach.unreachable = true;
+      reach.propellant_needed_kg = used;
+      reach.evidence =
+          fmt("the minimum-propellant ascent burns more last-stage propellant than the %.0f kg loaded "
+              "once the last stage's mass flow exceeds about %.2f kg/s ",
+              reach.propellant_available_kg, k_boundary) +
+          fmt("(continuation in the flow from %.2f kg/s; at %.2f kg/s it already burns %.0f kg); ",
+              with_last_flow(config, 0).stages.back().mass_flow_kgps, cs.stages.back().mass_flow_kgps, used) +
+          fmt("the vehicle's flow is %.2f kg/s.", k_target);
+      return;
+    }
+    s_prev = s_next;
+    used_prev = used;
+    last = r;
+    step = std::min(2.0 * step, 0.5);
   }
-  const DirectResult r = solve_direct(ocp, &guess, d);
-  count(r.summary.constraint_evaluations, r.summary.jacobian_evaluations, r.summary.hessian_evaluations);
-  say(o, "direct transcription: " + r.summary.brief_report());
-  return r;
 }
 
-// --method direct: Ipopt alone, verified by re-simulation.
-// --method direct+indirect: Ipopt, then collocation from its costate
-// estimates to the exact indirect solution, verified as the indirect path.
-AscentResult solve_with_direct(const Configuration& c, const SolveOptions& o,
-                               std::chrono::steady_clock::time_point start) {
-  AscentResult result;
-  result.config = c;
-  result.reachability.budget = vls::delta_v_budget(c);
-  result.reachability.propellant_available_kg = c.stages.back().propellant_kg;
-  auto bvp = std::make_shared<IndirectMpbvp>(vls::make_problem(c, o.problem));
-  const DirectResult d = solve_direct_ascent(c, o, bvp->problem());
-  result.iterations = d.summary.iterations;
-  auto elapsed = [&]() {
-    return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  };
-  if (d.status != Status::kConverged) {
-    result.status = d.status;
-    result.message = "direct transcription: " + d.summary.message;
-    result.strategy = "direct transcription (Ipopt)";
-    result.wall_time_s = elapsed();
-    return result;
-  }
-  if (o.method == "direct") {
-    result.strategy = "direct transcription (Ipopt, Hermite-Simpson)";
-    result.trajectory = to_trajectory(d);
-    Verification& v = result.verification;
-    const ResimulationError re = resimulate(c, bvp->problem(), result.trajectory);
-    v.boundary_residual_max = d.summary.constraint_violation;
-    v.hamiltonian_max_abs = NAN;
-    v.min_hamiltonian_curvature = NAN;
-    v.resimulation_error_r_m = re.r_m;
-    v.resimulation_error_u_mps = re.u_mps;
-    v.resimulation_error_v_mps = re.v_mps;
-    v.last_stage_propellant_used_kg = last_stage_propellant_used(result.trajectory);
-    v.last_stage_propellant_kg = c.stages.back().propellant_kg;
-    v.max_dynamic_pressure_pa = max_dynamic_pressure(c, result.trajectory);
-    v.passed = re.ok && std::abs(re.r_m) <= 100.0 && std::abs(re.u_mps) <= 0.1 && std::abs(re.v_mps) <= 0.1 &&
-               v.last_stage_propellant_used_kg <= v.last_stage_propellant_kg;
-    v.failures = v.passed ? "" : fmt("re-simulated arrival misses by (%.1f m, %.3f m/s, %.3f m/s)", re.r_m, re.u_mps, re.v_mps);
-    result.status = v.passed ? Status::kConverged : Status::kUnverified;
-    result.message = v.passed ? "converged (direct) and verified by re-simulation" : "not verified: " + v.failures;
-    result.wall_time_s = elapsed();
-    return result;
-  }
-  result.strategy = "direct transcription (Ipopt), then collocation from its costate estimates";
-  const CorrectorResult r = collocate(*bvp, to_indirect_guess(*bvp, d), o.residual_tolerance);
-  say(o, "collocation from the direct solution: " + to_string(r.status));
-  result.iterations += r.iterations;
-  result.solution = r.solution;
-  if (r.status != Status::kConverged) {
+AscentResult solve_strategy(const Configuration& config, const SolveOptions& o);
+
+// The requested method's solve of `c`, as an AscentResult.
+AscentResult solve_as_requested(const Configuration& c, const SolveOptions& o, AscentResult result) {
+  const OcpProblem problem = vls::make_problem(c, o.problem);
+  const libopt::SolveOptions s = solve_options(o);
+  const Guess guess = vls::cold_start_guess(c, problem, o.guess_nodes);
+  const libopt::SolveResult r = libopt::solve(problem, s, &guess);
+  count(r, &result);
+  result.strategy = strategy_of(r);
+  if (r.trajectory.phases.empty()) {
     result.status = r.status;
-    result.message = "collocation from the direct solution: " + r.message;
-    result.wall_time_s = elapsed();
+    result.message = r.message;
     return result;
   }
-  result.trajectory = bvp->trajectory(r.solution);
-  result.verification = verify(c, *bvp, r.solution, result.trajectory);
-  result.status = result.verification.passed ? Status::kConverged : Status::kUnverified;
-  result.message = result.verification.passed ? "converged and verified" : "not verified: " + result.verification.failures;
-  result.wall_time_s = elapsed();
+  result.trajectory = r.trajectory;
+  result.verification = vls_verification(c, r);
+  judge(o, r.method == "collocation" || r.method == "shooting", &result);
   return result;
 }
-
-AscentResult solve_counted(const Configuration& config, const SolveOptions& o);
 
 }  // namespace
 
 AscentResult solve_ascent(const Configuration& config, const SolveOptions& o) {
-  // Counts of this call only, also when a solve throws (invalid input).
-  struct Counting {
-    Evaluations counted;
-    Counting() { evaluations = &counted; }
-    ~Counting() { evaluations = nullptr; }
-  } counting;
-  AscentResult result = solve_counted(config, o);
-  result.evaluations = counting.counted;
+  const auto start = std::chrono::steady_clock::now();
+  AscentResult result = solve_strategy(config, o);
+  result.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return result;
 }
 
 namespace {
 
-AscentResult solve_counted(const Configuration& config, const SolveOptions& o) {
-  const auto start = std::chrono::steady_clock::now();
+AscentResult solve_strategy(const Configuration& config, const SolveOptions& o) {
   vls::validate(config);
-  if (o.method == "direct" || o.method == "direct+indirect") return solve_with_direct(config, o, start);
   AscentResult result;
   result.config = config;
   Reachability& reach = result.reachability;
@@ -317,131 +298,59 @@ AscentResult solve_counted(const Configuration& config, const SolveOptions& o) {
   reach.propellant_available_kg = config.stages.back().propellant_kg;
   say(o, fmt("delta-v budget: ideal %.0f m/s, needed before losses %.0f m/s", reach.budget.ideal_mps,
              reach.budget.required_mps));
+  const bool direct = o.method == "direct" || o.method == "direct+indirect";
+  if (direct) return solve_as_requested(config, o, result);
 
-  Reached reached = reach_optimum(config, o.problem, o);
-  result.strategy = reached.strategy;
-  result.continuation_steps = reached.steps;
-  result.iterations = reached.result.iterations;
-  double needed = propellant_needed(reached);
-
-  if (reached.result.status != Status::kConverged) {
-    // Walk the last stage's mass flow in from the relaxed vehicle and watch
-    // the propellant the optimum burns: where it exceeds what the stage
-    // has, the vehicle stops reaching the target.
-    say(o, "no optimum for the vehicle as given; continuation in the last stage's mass flow");
-    Reached relaxed = reach_optimum(with_last_flow(config, 0.0), o.problem, o);
-    if (relaxed.result.status == Status::kConverged) {
-      double s_prev = 0.0, used_prev = propellant_needed(relaxed), s_cross = NAN, used_cross = NAN;
-      const MpbvpFamily family = [&](double s) {
-        return std::make_shared<IndirectMpbvp>(vls::make_problem(with_last_flow(config, s), o.problem));
-      };
-      ContinuationOptions co;
-      co.initial_step = 0.1;
-      co.min_step = 1e-4;
-      co.progress = [&](const ContinuationProgress& p) {
-        if (!p.accepted) return true;
-        IndirectMpbvp bvp(vls::make_problem(with_last_flow(config, p.s), o.problem));
-        const double used = last_stage_propellant_used(bvp.trajectory(*p.solution));
-        say(o, fmt("  last-stage flow %.3f kg/s: the optimum burns %.1f kg",
-                   with_last_flow(config, p.s).stages.back().mass_flow_kgps, used));
-        if (used > reach.propellant_available_kg && p.s > 0.0) {
-          s_cross = p.s;
-          used_cross = used;
-          return false;  // past the feasibility boundary: enough evidence
-        }
-        s_prev = p.s;
-        used_prev = used;
-        return true;
-      };
-      const ContinuationResult cr = continue_solution(
-          family, [&](const Mpbvp& p, const MpbvpSolution& g) { return collocate(p, g, kExploreTolerance); },
-          relaxed.result.solution, 0.0, 1.0, co);
-      result.continuation_steps += cr.summary.accepted_steps + cr.summary.rejected_steps;
-      const double k_target = config.stages.back().mass_flow_kgps;
-      if (!std::isnan(s_cross)) {
-        // Interpolate the flow at which the optimum burns exactly the load.
-        const double w = (reach.propellant_available_kg - used_prev) / (used_cross - used_prev);
-        const double k_boundary = with_last_flow(config, s_prev + w * (s_cross - s_prev)).stages.back().mass_flow_kgps;
-        reach.unreachable = true;
-        reach.propellant_needed_kg = used_cross;
-        reach.evidence =
-            fmt("the minimum-propellant ascent burns more last-stage propellant than the %.0f kg loaded "
-                "once the last stage's mass flow exceeds about %.2f kg/s ", reach.propellant_available_kg, k_boundary) +
-            fmt("(continuation in the flow from %.2f kg/s; at %.2f kg/s it already burns %.0f kg); ",
-                with_last_flow(config, 0).stages.back().mass_flow_kgps,
-                with_last_flow(config, s_cross).stages.back().mass_flow_kgps, used_cross) +
-            fmt("the vehicle's flow is %.2f kg/s.", k_target);
-      } else if (cr.summary.status == Status::kStepUnderflow) {
-        reach.unreachable = true;
-        reach.evidence = fmt("continuation in the last stage's mass flow found no solution beyond %.3f kg/s (step underflow); ",
-                             with_last_flow(config, cr.summary.s_reached).stages.back().mass_flow_kgps) +
-                         fmt("the vehicle's flow is %.2f kg/s.", k_target);
-      }
-    }
-  } else if (needed > reach.propellant_available_kg * (1.0 + 1e-9)) {
+  // The indirect optimum first: an unreachable target shows as an optimum
+  // that burns more last-stage propellant than loaded, or as none at all.
+  const libopt::SolveResult optimum = indirect_optimum(config, o, o.residual_tolerance);
+  count(optimum, &result);
+  if (!has_indirect_optimum(optimum)) {
+    flow_boundary(config, o, reach, &result);
+  } else if (last_stage_propellant_used(optimum.trajectory) > reach.propellant_available_kg * (1.0 + 1e-9)) {
     reach.unreachable = true;
-    reach.propellant_needed_kg = needed;
+    reach.propellant_needed_kg = last_stage_propellant_used(optimum.trajectory);
     reach.evidence = fmt("the minimum-propellant ascent burns %.1f kg of the last stage, which has %.1f kg.",
-                         needed, reach.propellant_available_kg);
+                         reach.propellant_needed_kg, reach.propellant_available_kg);
   }
-
   if (reach.unreachable) {
-    closest_reachable_state(config, o, reach);
+    closest_reachable_state(config, o, reach, &result);
     result.status = Status::kUnreachable;
+    result.strategy = strategy_of(optimum);
     result.message = "target orbit unreachable: " + reach.evidence +
                      fmt(" Ideal delta-v %.0f m/s vs %.0f m/s needed before losses.", reach.budget.ideal_mps,
                          reach.budget.required_mps);
-    result.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     return result;
   }
-  if (reached.result.status != Status::kConverged) {
-    result.status = reached.result.status;
-    result.message = reached.result.message;
-    result.solution = reached.result.solution;
-    result.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  if (!has_indirect_optimum(optimum)) {
+    result.status = optimum.status;
+    result.message = optimum.message;
+    result.strategy = strategy_of(optimum);
     return result;
   }
-
-  MpbvpSolution solution = reached.result.solution;
-  if (o.method == "shooting") {
-    ShootingOptions so;
-    so.segments_per_phase = o.shooting_segments;
-    so.threads = o.threads;
-    const ShootingResult sr = solve_shooting(*reached.bvp, solution, so);
-    count(sr.summary.rhs_evaluations, sr.summary.jacobian_evaluations);
-    say(o, sr.summary.brief_report());
-    result.iterations += sr.summary.iterations;
-    result.strategy += ", then multiple shooting from the collocation solution";
-    if (sr.summary.status != Status::kConverged) {
-      result.status = sr.summary.status;
-      result.message = "multiple shooting: " + sr.summary.message;
-      result.solution = sr.solution;
-      result.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-      return result;
-    }
-    solution = sr.solution;
+  if (o.method == "collocation") {
+    // The optimum found is the answer: report it without solving again.
+    result.strategy = strategy_of(optimum);
+    result.trajectory = optimum.trajectory;
+    result.verification = vls_verification(config, optimum);
+    judge(o, true, &result);
+    return result;
   }
-  result.solution = solution;
-  result.trajectory = reached.bvp->trajectory(solution);
-  result.verification = verify(config, *reached.bvp, solution, result.trajectory);
-  result.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  const double cap = o.problem.max_dynamic_pressure_pa;
-  if (cap > 0 && result.verification.max_dynamic_pressure_pa > cap) {
-    // q <= q_max is a state constraint; the indirect path here has no
-    // junction conditions for constrained arcs, so it cannot enforce it.
-    result.status = Status::kUnverified;
-    result.message = fmt("the optimum peaks at a dynamic pressure of %.0f Pa, above the cap of %.0f Pa: ",
-                         result.verification.max_dynamic_pressure_pa, cap) +
-                     "the indirect methods cannot enforce a dynamic-pressure cap (a state path "
-                     "constraint); the direct method can";
-  } else if (result.verification.passed) {
-    result.status = Status::kConverged;
-    result.message = cap > 0 ? fmt("converged and verified; the dynamic-pressure cap of %.0f Pa is inactive", cap)
-                             : std::string("converged and verified");
-  } else {
-    result.status = Status::kUnverified;
-    result.message = "converged but not verified: " + result.verification.failures;
+  // Shooting: from the collocation optimum.
+  const OcpProblem problem = vls::make_problem(config, o.problem);
+  libopt::SolveOptions s = solve_options(o);
+  const Guess warm = to_guess(problem, optimum);
+  const libopt::SolveResult r = libopt::solve(problem, s, &warm);
+  count(r, &result);
+  result.strategy = strategy_of(optimum) + ", then " + strategy_of(r);
+  if (r.trajectory.phases.empty()) {
+    result.status = r.status;
+    result.message = "multiple shooting: " + r.message;
+    return result;
   }
+  result.trajectory = r.trajectory;
+  result.verification = vls_verification(config, r);
+  judge(o, true, &result);
   return result;
 }
 

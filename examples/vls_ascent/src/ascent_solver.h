@@ -1,25 +1,26 @@
 #pragma once
 // Solving the VLS ascent with no person in the loop, and verifying the
-// optimum. Combines the problem (libopt::vls) with the indirect back-ends:
-//  1. the multi-phase statement and a cold-start guess (states only, the
-//     costates a constant);
-//  2. collocation straight from that guess; if it fails, continuation from
-//     the vacuum problem (aerodynamic forces scaled by s = 0 → 1), which the
-//     cold start reaches easily; the continuation controls its own step;
-//  3. with --method shooting, multiple shooting converges the final
-//     solution from the collocation result;
-//  4. verification: boundary residual, H ≡ 0, H_ββ > 0, re-simulation of
-//     the control with CVODES, last-stage propellant;
-//  5. when the optimum burns more last-stage propellant than the vehicle
-//     has, the target is unreachable: the evidence is the Δv budget, the
-//     propellant the minimum-propellant trajectory needs, and the closest
+// optimum, on the one-call libopt::solve (cold start, continuation along
+// the aerodynamic scale, handoff, verification with re-simulation are the
+// library's). What stays here is the VLS's own:
+//  1. --method collocation / shooting: the indirect optimum from the
+//     problem's cold-start guess (libopt::solve, kCollocation); shooting
+//     converges again from it;
+//  2. --method direct / direct+indirect: libopt::solve's direct path, and
+//     its handoff to collocation;
+//  3. the VLS checks beside libopt::verify's: last-stage propellant, peak
+//     dynamic pressure (nodes and dense re-simulation);
+//  4. when the optimum burns more last-stage propellant than the vehicle
+//     has (or there is none), the target is unreachable: the evidence is
+//     the Δv budget, the propellant the minimum-propellant trajectory needs
+//     (continuation in the last stage's mass flow), and the closest
 //     reachable final state from a minimum-violation solve (direct).
 #include <cstdint>
 #include <functional>
 #include <string>
 #include <vector>
 
-#include "libopt/indirect.h"
+#include "libopt/trajectory.h"
 #include "libopt/problems/vls/ascent.h"
 #include "libopt/status.h"
 
@@ -40,7 +41,7 @@ struct SolveOptions {
 };
 
 struct Verification {
-  double boundary_residual_max = 0.0;  // scaled, max |g|
+  double boundary_residual_max = 0.0;  // scaled, max |ψ̃| at the events
   double hamiltonian_max_abs = 0.0;    // max |H̃| along the trajectory
   double min_hamiltonian_curvature = 0.0;  // min H̃_ββ
   double resimulation_error_r_m = 0.0;
@@ -85,12 +86,11 @@ struct AscentResult {
   std::string message;
   std::string strategy;                 // how the optimum was reached
   libopt::vls::Configuration config;
-  libopt::MpbvpSolution solution;
   libopt::OcpTrajectory trajectory;
   Verification verification;
   Reachability reachability;
   int iterations = 0;                   // Newton iterations, all stages
-  int continuation_steps = 0;
+  int continuation_steps = 0;           // homotopy and mass-flow steps
   Evaluations evaluations;
   double wall_time_s = 0.0;
 };

@@ -24,6 +24,9 @@ OcpProblem make_problem(const Configuration& c, const AscentOptions& options) {
   const bool min_time = c.mission.objective == Objective::kMinimumTime;
   const std::vector<double> burnout = burnout_masses(c);
   OcpProblem ocp;
+  // The aerodynamic forces' scale: a homotopy a solve strategy may follow
+  // from the vacuum problem (easily reached from a cold start).
+  ocp.add_parameter(ParameterSpec::homotopy("aero_scale", c.aero_scale, 0.0));
   ocp.set_time_scale(100.0);
   ocp.set_cost_scale(min_time ? 100.0 : 1000.0);
   Eigen::VectorXd state_scale(5);

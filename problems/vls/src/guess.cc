@@ -46,4 +46,20 @@ std::vector<StateGuess> initial_state_guess(const Configuration& c, const OcpPro
   return out;
 }
 
+Guess cold_start_guess(const Configuration& c, const OcpProblem& problem, int nodes) {
+  const std::vector<StateGuess> states = initial_state_guess(c, problem, nodes);
+  const Eigen::VectorXd scaled = (Eigen::VectorXd(5) << -1.0, 0.0, -1.0, -1.0, 0.0).finished();
+  Guess g;
+  for (int k = 0; k < problem.num_phases(); ++k) {
+    GuessPhase p;
+    p.tau = states[k].tau;
+    p.x = states[k].x;
+    // λ = (J/D) λ̃ (libopt/scaling.h).
+    const Eigen::VectorXd lambda = problem.cost_scale() * scaled.cwiseQuotient(problem.state_scale(k));
+    p.lambda = lambda.replicate(1, p.x.cols());
+    g.phases.push_back(std::move(p));
+  }
+  return g;
+}
+
 }  // namespace libopt::vls

@@ -159,13 +159,21 @@ OdeResult integrate(const OdeRhs& rhs, double t0, const Eigen::VectorXd& x0,
   const double direction = t_end >= t0 ? 1.0 : -1.0;
   const auto n = static_cast<sunindextype>(x0.size());
 
-  // Breakpoints strictly inside (t0, t_end), in the direction of integration.
+  // Breakpoints inside (t0, t_end), in the direction of integration. Ones
+  // within round-off of an end, of each other or of an output time would
+  // leave CVODES an interval too short to step (CV_TOO_CLOSE): a
+  // breakpoint that close to a time already stopped at is that time.
+  const double tiny = 1e-12 * std::max({1.0, std::abs(t0), std::abs(t_end)});
   std::vector<double> breaks;
   for (double d : options.discontinuities)
-    if (direction * (d - t0) > 0 && direction * (t_end - d) > 0) breaks.push_back(d);
+    if (direction * (d - t0) > tiny && direction * (t_end - d) > tiny) breaks.push_back(d);
   std::sort(breaks.begin(), breaks.end(),
             [direction](double a, double b) { return direction * a < direction * b; });
-  breaks.erase(std::unique(breaks.begin(), breaks.end()), breaks.end());
+  breaks.erase(std::unique(breaks.begin(), breaks.end(), [tiny](double a, double b) { return std::abs(a - b) <= tiny; }),
+               breaks.end());
+  for (double& b : breaks)
+    for (double out : output_times)
+      if (std::abs(out - b) <= tiny) b = out;
 
   CallbackData data;
   data.rhs = &rhs;
@@ -270,7 +278,7 @@ OdeResult integrate(const OdeRhs& rhs, double t0, const Eigen::VectorXd& x0,
       if (CVodeReInit(cv.memory, stop, cv.y) != CV_SUCCESS) return fail(CV_ILL_INPUT);
       if (stop == target) break;
     }
-    if (t_current != target) {
+    if (std::abs(t_current - target) > tiny) {
       const int flag = advance_to(target);
       if (data.exception) std::rethrow_exception(data.exception);
       if (flag < 0) return fail(flag);

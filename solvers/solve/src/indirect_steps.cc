@@ -1,9 +1,11 @@
 #include "indirect_steps.h"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 
 #include "libopt/scaling.h"
+#include "libopt/solvers/continuation.h"
 #include "libopt/verify.h"
 
 namespace libopt {
@@ -85,6 +87,56 @@ IndirectOutcome run_shooting(const IndirectMpbvp& bvp, const MpbvpSolution& star
               r.summary.jacobian_evaluations,
               0,
               seconds_since(t0)};
+  return out;
+}
+
+IndirectOutcome run_indirect_homotopy(const OcpProblem& stated, const Guess& guess, const SolveOptions& options,
+                                      const std::function<bool(const std::string&)>& say) {
+  const auto t0 = std::chrono::steady_clock::now();
+  const int h = stated.homotopy_parameter();
+  const double target = stated.parameter(h).value, begin = stated.parameter(h).homotopy_start;
+  auto at = [&](double s) {
+    OcpProblem p = stated;
+    p.set_parameter_value(h, begin + s * (target - begin));
+    return p;
+  };
+  // Explore on coarse meshes; the end point is refined to the tolerance asked for.
+  SolveOptions explore = options;
+  explore.collocation.residual_tolerance = std::max(options.collocation.residual_tolerance, 1e-5);
+  int iterations = 0;
+  std::int64_t rhs = 0, jac = 0;
+  const Corrector corrector = [&](const Mpbvp& p, const MpbvpSolution& g) {
+    const IndirectOutcome c = run_collocation(static_cast<const IndirectMpbvp&>(p), g, explore, "collocation");
+    iterations += c.step.iterations;
+    rhs += c.step.function_evaluations;
+    jac += c.step.jacobian_evaluations;
+    return CorrectorResult{c.step.status, c.step.message, c.solution, c.step.iterations};
+  };
+  const MpbvpFamily family = [&](double s) { return std::make_shared<IndirectMpbvp>(at(s)); };
+  ContinuationOptions co;
+  co.initial_step = 0.25;
+  co.max_steps = options.max_homotopy_steps;
+  co.progress = [&](const ContinuationProgress& p) {
+    return say(stated.parameter_name(h) + " = " + std::to_string(begin + p.s * (target - begin)) +
+               (p.accepted ? " accepted" : " rejected") + " (" + std::to_string(p.iterations) + " Newton iterations)");
+  };
+  const IndirectMpbvp start_bvp(at(0.0));
+  const ContinuationResult cr = continue_solution(family, corrector, to_mpbvp_guess(start_bvp, guess), 0.0, 1.0, co);
+  IndirectOutcome out;
+  out.step = {"collocation (homotopy in " + stated.parameter_name(h) + ")", cr.summary.status, cr.summary.message,
+              iterations, rhs, jac, 0, 0.0};
+  if (cr.summary.status == Status::kConverged) {
+    const IndirectMpbvp bvp(stated);
+    const IndirectOutcome fine = run_collocation(bvp, cr.solution, options, "collocation");
+    out.converged = fine.converged;
+    out.solution = fine.solution;
+    out.step.status = fine.step.status;
+    out.step.message = "continuation: " + cr.summary.brief_report() + "; then " + fine.step.message;
+    out.step.iterations += fine.step.iterations;
+    out.step.function_evaluations += fine.step.function_evaluations;
+    out.step.jacobian_evaluations += fine.step.jacobian_evaluations;
+  }
+  out.step.wall_time_s = seconds_since(t0);
   return out;
 }
 

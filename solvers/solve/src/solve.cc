@@ -225,6 +225,11 @@ void run_strategy(const OcpProblem& stated, const Guess& guess, Attempts& a) {
   if (from_guess && bvp) {
     IndirectOutcome c = run_collocation(*bvp, to_mpbvp_guess(*bvp, guess), run.options(), "collocation");
     run.add(c.step);
+    if (!c.converged && run.options().homotopy_fallback && stated.homotopy_parameter() >= 0 && !run.cancelled()) {
+      c = run_indirect_homotopy(stated, guess, run.options(),
+                                [&](const std::string& line) { return run.say("continuation", line); });
+      run.add(c.step);
+    }
     std::string name = "collocation";
     if (c.converged && method == SolveMethod::kShooting && !run.cancelled()) {
       c = run_shooting(*bvp, c.solution, run.options(), "shooting");

@@ -18,8 +18,10 @@
 //  4. verify() the result; the first verified answer of (indirect,
 //     direct) is returned, else the best unverified one with its failures.
 // With a guess that has costates, kAuto tries collocation from it first
-// and falls back to the sequence above. Every step is reported in
-// SolveResult::steps.
+// (as kCollocation does: if that fails and the problem declares a homotopy
+// parameter, collocation at the parameter's start and continuation to its
+// stated value) and falls back to the sequence above. Every step is
+// reported in SolveResult::steps.
 //
 // Thread safety: solve() may be called from several threads at once on
 // different problems; calls that use the direct path are serialised

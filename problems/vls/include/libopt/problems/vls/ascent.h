@@ -53,8 +53,11 @@ struct AscentPhase {
     return 0.5 * air_density<T>(h_km) * (x(2) * x(2) + w * w);
   }
 
+  // p(0), when the problem declares it (make_problem does), scales the
+  // aerodynamic forces: the homotopy parameter from vacuum (0) to the
+  // configuration's aero_scale; without it, the member aero_scale does.
   template <class T>
-  void dynamics(const T& /*t*/, const Vec<T>& x, const Vec<T>& u, const Vec<T>& /*p*/,
+  void dynamics(const T& /*t*/, const Vec<T>& x, const Vec<T>& u, const Vec<T>& p,
                 Vec<T>& dx) const {
     using std::atan2;
     using std::cos;
@@ -76,7 +79,8 @@ struct AscentPhase {
     }
     const T sb = sin(u(0)), cb = cos(u(0));
     T axial = T(thrust), normal = 0.0 * r;
-    if (aero_set > 0 && aero_scale > 0.0) {
+    if (aero_set > 0 && (p.size() > 0 || aero_scale > 0.0)) {
+      const T scale = p.size() > 0 ? T(p(0)) : T(aero_scale);
       const T w = relative_tangential(x);
       const T vr2 = ur * ur + w * w;
       const T h_km = (r - env.earth_radius_m) / 1000.0;
@@ -84,7 +88,7 @@ struct AscentPhase {
       const T mach = sqrt(vr2 + kMachSpeedFloor * kMachSpeedFloor) / speed_of_sound<T>(h_km);
       T CA, CN;
       aero_coefficients<T>(aero_set, env.aero_model, mach, CA, CN);
-      const double qs = aero_scale * env.reference_area_m2;
+      const T qs = scale * env.reference_area_m2;
       axial = axial - qs * q * CA;
       if (value_of(vr2) > kStillAirSpeed2) {
         const T alpha = atan2(sb * w - ur * cb, cb * w + ur * sb);
