@@ -15,8 +15,9 @@
 // north of the east–west line. From the equator the two would be exact
 // mirror images (z → −z); from 2.3° S they differ through the latitude
 // offset only, so their optima are distinct local solutions of nearly
-// equal cost: a sweep must keep one branch throughout (or solve both and
-// report both).
+// equal cost (thesis configuration, 25°: m_f 2902.1998 kg northward,
+// 2902.1699 kg southward, direct and indirect agreeing): a sweep must keep
+// one branch throughout (or solve both and report both).
 #include "libopt/guess.h"
 #include "libopt/ocp.h"
 #include "libopt/problems/vls/ascent3d.h"
