@@ -5,7 +5,6 @@
 #include <stdexcept>
 #include <string>
 
-#include "libopt/problems/vls/ascent.h"
 #include "libopt/problems/vls/guess.h"
 
 namespace libopt::vls {
