@@ -19,30 +19,26 @@ option(LIBOPT_BUILD_TESTS "Build the Catch2 test suite" ON)
 option(LIBOPT_BUILD_EXAMPLES "Build the command-line drivers" ON)
 option(LIBOPT_BUILD_BENCHMARKS "Build the benchmark harness" ON)
 option(LIBOPT_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
-set(LIBOPT_EXCLUDE_MODULES "" CACHE STRING "Developer option: module folders to leave out of the build (e.g. \"vls;direct\")")
+option(LIBOPT_WERROR "Treat compiler warnings as errors (CI); third-party headers are SYSTEM, so only this project's code can fail it" OFF)
 
 include(LiboptCompilerFlags)
 include(GNUInstallDirs)
 
-# Dependencies: all from Debian 12 packages, found the standard way.
-find_package(Eigen3 3.3 REQUIRED NO_MODULE)
-find_package(Threads REQUIRED)
-find_package(SUNDIALS REQUIRED COMPONENTS cvodes kinsol)
-find_package(SuiteSparse REQUIRED COMPONENTS UMFPACK KLU)
-find_package(NLopt REQUIRED)
-find_package(PkgConfig REQUIRED)
-pkg_check_modules(IPOPT REQUIRED IMPORTED_TARGET ipopt)
-find_package(LAPACK REQUIRED)
-find_library(SLICOT_LIBRARY NAMES slicot REQUIRED)
+# Which solver modules are built (LIBOPT_WITH_<MODULE>, default ON) and the
+# top-level find_package of Eigen and of exactly the libraries those
+# modules need; all are Debian 12 packages.
+include(LiboptModules)
 
 add_subdirectory(libopt)
 add_subdirectory(solvers)
 add_subdirectory(problems)
 
 if(LIBOPT_BUILD_EXAMPLES OR LIBOPT_BUILD_TESTS OR LIBOPT_BUILD_BENCHMARKS)
+  # Driver support (examples/common); the tests and the harness use it too.
   find_package(tomlplusplus REQUIRED)
   find_package(nlohmann_json 3 REQUIRED)
   find_package(CLI11 2 REQUIRED CONFIG)
+  find_package(Threads REQUIRED)
   add_subdirectory(examples)
 endif()
 if(LIBOPT_BUILD_BENCHMARKS)

@@ -1,5 +1,12 @@
 # Warnings for every target of the project, sanitizers for the test build.
 add_compile_options(-Wall -Wextra)
+if(LIBOPT_WERROR)
+  # Every third-party library reaches the compiler through an imported
+  # target, whose include directories CMake passes as -isystem: their
+  # headers' warnings are suppressed and cannot fail the build. Keep it so
+  # (link imported targets; never add /usr/include/... as a plain include).
+  add_compile_options(-Werror)
+endif()
 if(LIBOPT_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer
                       -fno-sanitize-recover=undefined)

@@ -1,6 +1,8 @@
 # libopt_bench: runs the back-ends on the repository's problems, repeated
 # with a warm-up, and reports medians and spreads (not part of the tests'
 # pass/fail; a smoke test runs --quick). See benchmarks/README.md.
+libopt_require("benchmark harness libopt_bench" libopt::riccati libopt::collocation libopt::shooting
+  libopt::direct vls_ascent_lib stage_mass_cases)
 add_executable(libopt_bench
   main.cc
   report.cc

@@ -8,5 +8,18 @@ add_library(libopt_driver STATIC
 target_include_directories(libopt_driver PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(libopt_driver PUBLIC libopt::core tomlplusplus::tomlplusplus
                       nlohmann_json::nlohmann_json CLI11::CLI11)
+
+# The plot script is installed under share/libopt; a driver looks for it
+# relative to its own executable first (bin/ → share/libopt/plot.py, so a
+# moved installation keeps working), then in this source tree (drivers run
+# from the build tree), then at the configured install path.
+set(LIBOPT_PLOT_SCRIPT_DESTINATION "${CMAKE_INSTALL_DATADIR}/libopt")
+file(RELATIVE_PATH plot_script_from_bindir "${CMAKE_INSTALL_FULL_BINDIR}"
+     "${CMAKE_INSTALL_FULL_DATADIR}/libopt/plot.py")
 target_compile_definitions(libopt_driver PRIVATE
-  LIBOPT_PLOT_SCRIPT="${PROJECT_SOURCE_DIR}/tools/plot.py")
+  LIBOPT_PLOT_SCRIPT_FROM_BINDIR="${plot_script_from_bindir}"
+  LIBOPT_PLOT_SCRIPT_SOURCE="${PROJECT_SOURCE_DIR}/tools/plot.py"
+  LIBOPT_PLOT_SCRIPT_INSTALLED="${CMAKE_INSTALL_FULL_DATADIR}/libopt/plot.py")
+if(LIBOPT_BUILD_EXAMPLES)
+  install(FILES "${PROJECT_SOURCE_DIR}/tools/plot.py" DESTINATION "${LIBOPT_PLOT_SCRIPT_DESTINATION}")
+endif()

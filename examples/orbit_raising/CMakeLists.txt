@@ -1,2 +1,4 @@
-add_executable(orbit_raising main.cc)
-target_link_libraries(orbit_raising PRIVATE libopt_driver libopt::orbit_raising libopt::collocation libopt::shooting libopt::direct)
+# orbit_raising — the Bryson & Ho maximum-radius transfer driver.
+libopt_require("driver orbit_raising" libopt::collocation libopt::shooting libopt::direct)
+libopt_add_driver(orbit_raising SOURCES main.cc
+  LIBS libopt_driver libopt::orbit_raising libopt::collocation libopt::shooting libopt::direct)

@@ -1,6 +1,6 @@
 #pragma once
 // Results of a stage_mass run as summary.json, sweep CSVs, plot figures,
-// console lines and the exit code (specs/toolkit.md conventions).
+// console lines and the exit code (docs/toolkit.md conventions).
 
 #include <string>
 #include <vector>

@@ -1,5 +1,7 @@
 # vls_ascent: the main job. A small library (strategy, verification,
 # config, report) shared with the tests and the benchmark harness.
+libopt_require("driver vls_ascent" libopt::collocation libopt::shooting libopt::continuation
+  libopt::direct libopt::simulation)
 add_library(vls_ascent_lib STATIC
   src/ascent_solver.cc
   src/resimulation.cc
@@ -8,5 +10,4 @@ add_library(vls_ascent_lib STATIC
 target_include_directories(vls_ascent_lib PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_link_libraries(vls_ascent_lib PUBLIC libopt::vls libopt::collocation libopt::shooting
   libopt::continuation libopt::direct libopt::simulation libopt_driver)
-add_executable(vls_ascent main.cc)
-target_link_libraries(vls_ascent PRIVATE vls_ascent_lib)
+libopt_add_driver(vls_ascent SOURCES main.cc LIBS vls_ascent_lib)

@@ -1,4 +1,4 @@
-# libopt::lqr — the LQR gain-design problem (specs/lqr-gain-design.md):
+# libopt::lqr — the LQR gain-design problem (docs/lqr-gain-design.md):
 # HCW rendezvous models, weights and response metrics; the VLM pitch model,
 # its coefficient table, the gain-schedule algebra and the validation
 # right-hand sides. Depends on libopt::core only: it never calls a solver.

@@ -1,4 +1,4 @@
-# libopt::stage_mass — stage-mass optimisation (specs/stage-mass.md): trade-off
+# libopt::stage_mass — stage-mass optimisation (docs/stage-mass.md): trade-off
 # derivatives at constant Δv and the optimal payload-ratio distribution.
 # Depends on libopt::core only; it states the NLP, it never calls a solver.
 libopt_add_module(stage_mass

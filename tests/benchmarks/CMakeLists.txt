@@ -1,5 +1,6 @@
 # Smoke test only: the harness runs on its tiny configuration and writes its
 # files with every documented key. Timings are never asserted.
+libopt_require("benchmark smoke test" libopt_bench)
 set(bench_quick_dir ${CMAKE_CURRENT_BINARY_DIR}/bench-quick)
 
 # A fresh directory, so the check never reads an earlier run's files.

@@ -1,6 +1,9 @@
-# Script mode: install, configure the consumer, build it, run it.
-file(REMOVE_RECURSE "${WORK_DIR}")
-set(prefix "${WORK_DIR}/prefix")
+# Script mode.
+#  MODE=install: installs BUILD_DIR into a fresh PREFIX.
+#  MODE=build:   configures PROJECT_DIR against PREFIX in a fresh WORK_DIR,
+#                builds it and runs its program `consumer`. DISABLE_PACKAGES
+#                (comma-separated) are made unfindable for that configure,
+#                and the project is told so (-DLIBOPT_EXPECT_ONLY_EIGEN=ON).
 function(run)
   execute_process(COMMAND ${ARGN} RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
   if(NOT rc EQUAL 0)
@@ -8,12 +11,27 @@ function(run)
   endif()
   message("${out}")
 endfunction()
-run(${CMAKE_COMMAND} --install "${BUILD_DIR}" --prefix "${prefix}")
+
+if(MODE STREQUAL "install")
+  file(REMOVE_RECURSE "${PREFIX}")
+  run(${CMAKE_COMMAND} --install "${BUILD_DIR}" --prefix "${PREFIX}")
+  return()
+endif()
+
+file(REMOVE_RECURSE "${WORK_DIR}")
 set(flags "${CXX_FLAGS}")
 if(SANITIZE)
   set(flags "${flags} -fsanitize=address,undefined")
 endif()
+set(extra "")
+if(DISABLE_PACKAGES)
+  string(REPLACE "," ";" DISABLE_PACKAGES "${DISABLE_PACKAGES}")
+  foreach(p IN LISTS DISABLE_PACKAGES)
+    list(APPEND extra -DCMAKE_DISABLE_FIND_PACKAGE_${p}=ON)
+  endforeach()
+  list(APPEND extra -DLIBOPT_EXPECT_ONLY_EIGEN=ON)
+endif()
 run(${CMAKE_COMMAND} -S "${PROJECT_DIR}" -B "${WORK_DIR}/build"
-    -DCMAKE_PREFIX_PATH=${prefix} "-DCMAKE_CXX_FLAGS=${flags}" -DCMAKE_BUILD_TYPE=Release)
+    -DCMAKE_PREFIX_PATH=${PREFIX} "-DCMAKE_CXX_FLAGS=${flags}" -DCMAKE_BUILD_TYPE=Release ${extra})
 run(${CMAKE_COMMAND} --build "${WORK_DIR}/build" -j 2)
 run("${WORK_DIR}/build/consumer")

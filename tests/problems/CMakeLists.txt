@@ -1,5 +1,5 @@
 foreach(module lqr stage_mass orbit_raising vls)
-  if(EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/${module}/CMakeLists.txt" AND NOT module IN_LIST LIBOPT_EXCLUDE_MODULES)
+  if(EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/${module}/CMakeLists.txt")
     add_subdirectory(${module})
   endif()
 endforeach()

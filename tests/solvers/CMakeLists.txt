@@ -1,5 +1,7 @@
-foreach(module riccati simulation nlopt newton collocation shooting continuation direct)
-  if(EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/${module}/CMakeLists.txt" AND NOT module IN_LIST LIBOPT_EXCLUDE_MODULES)
+# One folder per solver module built (LIBOPT_MODULES); a test that also
+# needs another module says so with libopt_require.
+foreach(module IN LISTS LIBOPT_MODULES)
+  if(EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/${module}/CMakeLists.txt")
     add_subdirectory(${module})
   endif()
 endforeach()

@@ -9,9 +9,20 @@
 namespace driver {
 namespace {
 
-std::string plot_script() {
-  if (const char* env = std::getenv("LIBOPT_PLOT_SCRIPT")) return env;
-  return LIBOPT_PLOT_SCRIPT;
+// Where plot.py is looked for, first match wins: $LIBOPT_PLOT_SCRIPT; next to
+// an installed driver (<prefix>/bin/../share/libopt/plot.py, so a relocated
+// installation still finds its own copy); the source tree, for drivers run
+// from the build tree; the configured install location.
+std::vector<std::string> plot_script_candidates() {
+  namespace fs = std::filesystem;
+  if (const char* env = std::getenv("LIBOPT_PLOT_SCRIPT")) return {env};
+  std::vector<std::string> candidates;
+  std::error_code ec;
+  const fs::path exe = fs::read_symlink("/proc/self/exe", ec);
+  if (!ec) candidates.push_back((exe.parent_path() / LIBOPT_PLOT_SCRIPT_FROM_BINDIR).lexically_normal().string());
+  candidates.push_back(LIBOPT_PLOT_SCRIPT_SOURCE);
+  candidates.push_back(LIBOPT_PLOT_SCRIPT_INSTALLED);
+  return candidates;
 }
 
 // Debian's interpreter, where python3-matplotlib is installed, before any
@@ -31,8 +42,15 @@ std::string shell_quote(const std::string& s) {
 
 std::string render_plots(const std::string& directory, const std::vector<PlotFigure>& figures) {
   namespace fs = std::filesystem;
-  const std::string script = plot_script();
-  if (!fs::exists(script)) return "plot script not found at " + script;
+  std::string script, tried;
+  for (const std::string& candidate : plot_script_candidates()) {
+    if (fs::exists(candidate)) {
+      script = candidate;
+      break;
+    }
+    tried += (tried.empty() ? "" : ", ") + candidate;
+  }
+  if (script.empty()) return "plot script not found (looked at " + tried + "; set LIBOPT_PLOT_SCRIPT)";
   nlohmann::json spec = nlohmann::json::array();
   for (const auto& f : figures) {
     nlohmann::json panels = nlohmann::json::array();

@@ -1,4 +1,4 @@
-// lqr_design — LQR gain design, end to end (specs/lqr-gain-design.md).
+// lqr_design — LQR gain design, end to end (docs/lqr-gain-design.md).
 //
 //   lqr_design [--case rendezvous|vlm] [--config FILE] [--output DIR] [--no-plots] [--quiet]
 //

@@ -33,7 +33,7 @@ Configuration named_configuration(const std::string& name) {
   c.stages = nominal_three_stages();
   if (name == "thesis") {
     // The setting of the thesis' results: an effective stage-3 mass flow of
-    // 20 kg/s at the nominal thrust (see the spec).
+    // 20 kg/s at the nominal thrust (docs/vls-ascent.md).
     c.stages[2].mass_flow_kgps = 20.0;
     c.stages[2].thrust_n = 2696.0 * 4452.0 / 58.0;  // 206.94 kN
   } else if (name == "nominal-3stage") {

@@ -1,6 +1,6 @@
 #pragma once
 // Tables 4–7 of the rendezvous thesis (Ferreira, UnB 2020, §4.1.4 and §4.2.3),
-// transcribed from ../shared/seeds/rendezvous-lqr-thesis.txt. Index i = n − 1.
+// transcribed from the thesis text (see docs/lqr-gain-design.md). Index i = n − 1.
 // Units: m, m/s, N.
 
 namespace thesis {

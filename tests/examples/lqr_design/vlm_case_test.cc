@@ -29,7 +29,7 @@ TEST_CASE("LQ design at t = 60 s reproduces the thesis' gains within 1 %") {
   CHECK(within(r.design_gains.KP, 16.15, 0.01));
   CHECK(within(r.design_gains.KI, 8.63, 0.01));
   CHECK(within(r.design_gains.KD, 2.43, 0.01));
-  // The spec's LQR on the t = 60 s row: 16.08, 8.66, 2.428.
+  // docs/lqr-gain-design.md: the LQR on the t = 60 s row: 16.08, 8.66, 2.428.
   CHECK(r.design_gains.KP == Approx(16.08).epsilon(5e-4));
   CHECK(r.design_gains.KI == Approx(8.66).epsilon(5e-4));
   CHECK(r.design_gains.KD == Approx(2.428).epsilon(5e-4));
@@ -37,7 +37,7 @@ TEST_CASE("LQ design at t = 60 s reproduces the thesis' gains within 1 %") {
   CHECK(r.design_gains.KI == Approx(std::sqrt(0.75 / 0.01)).epsilon(1e-9));
 }
 
-TEST_CASE("closed-loop poles and (wn, zeta, alpha) as the spec derives them") {
+TEST_CASE("closed-loop poles and (wn, zeta, alpha) as docs/lqr-gain-design.md derives them") {
   const auto& r = results();
   std::vector<double> poles;
   for (Eigen::Index i = 0; i < 3; ++i) {

@@ -1,3 +1,4 @@
+libopt_require("stage_mass tests" stage_mass stage_mass_cases)
 libopt_add_test(stage_mass_cases_tests
   SOURCES cases_test.cc settings_test.cc
   LIBS stage_mass_cases)

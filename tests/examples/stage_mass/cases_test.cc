@@ -106,7 +106,7 @@ TEST_CASE("an unreachable design reports the achievable maximum") {
   CHECK(j["designs"][0]["lambda"].is_null());
 }
 
-TEST_CASE("summary.json carries the keys of the spec") {
+TEST_CASE("summary.json reports what docs/stage-mass.md asks for") {
   RunResults results;
   results.tradeoff = run_tradeoff(table1_case());
   for (const auto& c : default_designs()) results.designs.push_back(run_design(c));

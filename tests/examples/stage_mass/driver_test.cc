@@ -1,4 +1,4 @@
-// The stage_mass executable: exit codes and files (specs/toolkit.md).
+// The stage_mass executable: exit codes and files (docs/toolkit.md).
 #include <sys/wait.h>
 
 #include <cstdlib>
@@ -40,7 +40,7 @@ void write(const fs::path& path, const std::string& text) {
 
 }  // namespace
 
-TEST_CASE("default run: exit 0, summary with the spec's keys and the sweep CSVs") {
+TEST_CASE("default run: exit 0, summary with the documented keys and the sweep CSVs") {
   const fs::path dir = scratch("default");
   const fs::path out = dir / "out";
   CHECK(run("--output '" + out.string() + "' --no-plots --quiet") == 0);

@@ -1,3 +1,4 @@
+libopt_require("vls_ascent tests" vls_ascent vls_ascent_lib)
 libopt_add_test(vls_ascent_tests SOURCES ascent_solver_test.cc vls_ascent_driver_test.cc
   LIBS vls_ascent_lib)
 target_include_directories(vls_ascent_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests/common)

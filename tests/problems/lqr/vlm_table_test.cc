@@ -1,5 +1,6 @@
 #include "libopt/problems/lqr/vlm_table.h"
 
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -13,9 +14,14 @@ namespace {
 
 const std::string kDataFile =
     std::string(LIBOPT_SOURCE_DIR) + "/problems/lqr/data/vlm_first_stage_coefficients.csv";
-// The seed document the table was transcribed from (read-only project input).
-const std::string kSeed =
-    std::string(LIBOPT_SOURCE_DIR) + "/../shared/seeds/vlm-onboard-computer-thesis.txt";
+// The plain text of the VLM thesis the table was transcribed from (not part
+// of this repository, see docs/lqr-gain-design.md): looked for in the folder
+// given by $LIBOPT_SEED_DIR, else by the CMake cache variable LIBOPT_SEED_DIR.
+std::string seed_path() {
+  const char* env = std::getenv("LIBOPT_SEED_DIR");
+  const std::string dir = env != nullptr ? env : LIBOPT_SEED_DIR;
+  return dir.empty() ? std::string() : dir + "/vlm-onboard-computer-thesis.txt";
+}
 
 std::vector<double> as_vector(const VlmRow& r) {
   return {r.t_s, r.A_delta, r.A_V, r.T_V, r.T_delta, r.T_Omega, r.g, r.U};
@@ -74,11 +80,13 @@ TEST_CASE("the compiled-in table is the data file") {
 }
 
 TEST_CASE("every value of the data file matches the seed's Appendix A") {
-  if (!std::filesystem::exists(kSeed)) {
-    WARN("seed " << kSeed << " not available; only the spot checks ran");
+  const std::string seed = seed_path();
+  if (seed.empty() || !std::filesystem::exists(seed)) {
+    WARN("VLM thesis text not available (set LIBOPT_SEED_DIR to the folder holding "
+         "vlm-onboard-computer-thesis.txt); only the spot checks ran");
     return;
   }
-  const auto printed = seed_rows(kSeed);
+  const auto printed = seed_rows(seed);
   const auto& rows = VlmTable::builtin().rows();
   REQUIRE(printed.size() == rows.size());
   for (std::size_t i = 0; i < rows.size(); ++i) {

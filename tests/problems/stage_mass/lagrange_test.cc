@@ -1,4 +1,4 @@
-// The Lagrange closed form on Tewari 8.5 and 8.6 (spec's expected optima).
+// The Lagrange closed form on Tewari 8.5 and 8.6 (expected optima of docs/stage-mass.md).
 #include "libopt/problems/stage_mass/lagrange.h"
 
 #include <catch2/catch.hpp>

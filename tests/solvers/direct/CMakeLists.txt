@@ -1,3 +1,4 @@
+libopt_require("direct tests" libopt::collocation)
 file(GLOB DIRECT_TESTS CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/*_test.cc")
 libopt_add_test(direct_tests SOURCES ${DIRECT_TESTS}
   LIBS libopt::direct libopt::collocation libopt::orbit_raising libopt::vls)

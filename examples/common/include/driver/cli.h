@@ -1,6 +1,6 @@
 #pragma once
 // The options every driver shares and the wrapper that maps errors to the
-// conventional exit codes (specs/toolkit.md, "Command-line drivers").
+// conventional exit codes (docs/toolkit.md, "Command-line drivers").
 
 #include <functional>
 #include <string>

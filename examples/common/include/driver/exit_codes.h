@@ -1,5 +1,5 @@
 #pragma once
-// Exit codes every driver uses (see specs/toolkit.md, "Command-line drivers").
+// Exit codes every driver uses (see docs/toolkit.md, "Command-line drivers").
 namespace driver {
 enum ExitCode : int {
   kExitSolved = 0,       // solved and verified, summary written

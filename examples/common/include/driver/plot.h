@@ -1,5 +1,6 @@
 #pragma once
-// PNG plots of a driver's CSV output, drawn by tools/plot.py (matplotlib).
+// PNG plots of a driver's CSV output, drawn by tools/plot.py (matplotlib;
+// installed as share/libopt/plot.py next to the installed drivers).
 // Plotting is best effort: a machine without python3-matplotlib still gets
 // its JSON and CSV results, and the caller is told why no plot was drawn.
 

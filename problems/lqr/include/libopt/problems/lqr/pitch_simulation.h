@@ -26,7 +26,7 @@ namespace libopt::lqr {
 // Same signature as libopt::OdeRhs (this layer never includes a solver).
 using PitchRhs = std::function<bool(double t, const Eigen::VectorXd& x, Eigen::VectorXd& dxdt)>;
 
-// Default scenario of the spec: θ_ref ramps by 1° between 10 and 20 s, and a
+// Default scenario of docs/lqr-gain-design.md: θ_ref ramps by 1° between 10 and 20 s, and a
 // (1 − cos) wind gust of 10 m/s peak and 2 s length is centred on max q.
 struct PitchScenario {
   double ramp_start_s = 10, ramp_end_s = 20, ramp_deg = 1;

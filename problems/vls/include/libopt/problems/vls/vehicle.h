@@ -1,5 +1,5 @@
 #pragma once
-// The VLS vehicle, its environment and mission (specs/vls-ascent.md), and
+// The VLS vehicle, its environment and mission (docs/vls-ascent.md), and
 // the three named configurations the toolkit ships.
 #include <string>
 #include <vector>
