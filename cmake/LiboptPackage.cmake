@@ -26,23 +26,25 @@ foreach(_c IN LISTS _libopt_components)
   set(_requires "")
   set(_packages "")
   foreach(_item IN LISTS _links)
-    # Items are targets, possibly wrapped in $<LINK_ONLY:...> (private
-    # dependencies of a static library). A bare path would be exported as
-    # this machine's absolute path.
-    string(REGEX REPLACE "^\\$<LINK_ONLY:(.*)>$" "\\1" _item "${_item}")
-    if(_item MATCHES "^([A-Za-z0-9_]+)::([A-Za-z0-9_]+)$")
+    # Items are targets, possibly inside generator expressions such as
+    # $<LINK_ONLY:...> (private dependencies of a static library). A bare
+    # path would be exported as this machine's absolute path.
+    string(REGEX MATCHALL "[A-Za-z0-9_]+::[A-Za-z0-9_]+" _targets "${_item}")
+    if(NOT _targets)
+      message(FATAL_ERROR "libopt::${_c} links '${_item}', which is not an imported target: "
+                          "the installed package would carry it as is; link a <Package>::<target>")
+    endif()
+    foreach(_t IN LISTS _targets)
+      string(REGEX MATCH "^([A-Za-z0-9_]+)::([A-Za-z0-9_]+)$" _t "${_t}")
       if(CMAKE_MATCH_1 STREQUAL "libopt")
         list(APPEND _requires ${CMAKE_MATCH_2})
       elseif(DEFINED LIBOPT_PACKAGE_ARGS_${CMAKE_MATCH_1})
         list(APPEND _packages ${CMAKE_MATCH_1})
       else()
-        message(FATAL_ERROR "libopt::${_c} links ${_item}: add package ${CMAKE_MATCH_1} "
+        message(FATAL_ERROR "libopt::${_c} links ${_t}: add package ${CMAKE_MATCH_1} "
                             "to cmake/LiboptModules.cmake (LIBOPT_PACKAGE_ARGS_${CMAKE_MATCH_1})")
       endif()
-    else()
-      message(FATAL_ERROR "libopt::${_c} links '${_item}', which is not an imported target: "
-                          "the installed package would carry this path; link a <Package>::<target>")
-    endif()
+    endforeach()
   endforeach()
   list(REMOVE_DUPLICATES _requires)
   list(REMOVE_DUPLICATES _packages)
@@ -72,6 +74,8 @@ install(FILES "${CMAKE_CURRENT_BINARY_DIR}/liboptConfig.cmake"
 unset(_c)
 unset(_p)
 unset(_item)
+unset(_t)
+unset(_targets)
 unset(_links)
 unset(_requires)
 unset(_packages)

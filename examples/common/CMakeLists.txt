@@ -11,14 +11,15 @@ target_link_libraries(libopt_driver PUBLIC libopt::core tomlplusplus::tomlpluspl
 
 # The plot script is installed under share/libopt; a driver looks for it
 # relative to its own executable first (bin/ → share/libopt/plot.py, so a
-# moved installation keeps working), then in this source tree (drivers run
-# from the build tree), then at the configured install path.
+# moved installation keeps working), then in this source tree (only for a
+# driver run from this build tree's examples/), then at the configured install path.
 set(LIBOPT_PLOT_SCRIPT_DESTINATION "${CMAKE_INSTALL_DATADIR}/libopt")
 file(RELATIVE_PATH plot_script_from_bindir "${CMAKE_INSTALL_FULL_BINDIR}"
      "${CMAKE_INSTALL_FULL_DATADIR}/libopt/plot.py")
 target_compile_definitions(libopt_driver PRIVATE
   LIBOPT_PLOT_SCRIPT_FROM_BINDIR="${plot_script_from_bindir}"
   LIBOPT_PLOT_SCRIPT_SOURCE="${PROJECT_SOURCE_DIR}/tools/plot.py"
+  LIBOPT_DRIVER_BUILD_DIR="${PROJECT_BINARY_DIR}/examples"
   LIBOPT_PLOT_SCRIPT_INSTALLED="${CMAKE_INSTALL_FULL_DATADIR}/libopt/plot.py")
 if(LIBOPT_BUILD_EXAMPLES)
   install(FILES "${PROJECT_SOURCE_DIR}/tools/plot.py" DESTINATION "${LIBOPT_PLOT_SCRIPT_DESTINATION}")

@@ -48,3 +48,23 @@ add_test(NAME consumer_core_only
     -DDISABLE_PACKAGES=${not_eigen}
     -P ${CMAKE_CURRENT_SOURCE_DIR}/run_consumer.cmake)
 set_tests_properties(consumer_core_only PROPERTIES TIMEOUT 600 FIXTURES_REQUIRED libopt_installed)
+
+# The installed drivers: every driver built is in bin/, and an installed
+# driver finds its installed plot script (share/libopt/plot.py, looked up
+# relative to the executable) — it reports "plot script not found" otherwise,
+# whether or not matplotlib is present.
+if(LIBOPT_BUILD_EXAMPLES AND TARGET stage_mass)
+  set(drivers_built "")
+  foreach(d lqr_design stage_mass orbit_raising vls_ascent)
+    if(TARGET ${d})
+      list(APPEND drivers_built ${d})
+    endif()
+  endforeach()
+  string(REPLACE ";" "," drivers_built "${drivers_built}")
+  add_test(NAME consumer_installed_driver
+    COMMAND ${CMAKE_COMMAND} ${consumer_common} -DMODE=driver
+      -DDRIVERS=${drivers_built}
+      -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/work-driver
+      -P ${CMAKE_CURRENT_SOURCE_DIR}/run_consumer.cmake)
+  set_tests_properties(consumer_installed_driver PROPERTIES TIMEOUT 300 FIXTURES_REQUIRED libopt_installed)
+endif()

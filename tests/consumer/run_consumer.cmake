@@ -4,6 +4,9 @@
 #                builds it and runs its program `consumer`. DISABLE_PACKAGES
 #                (comma-separated) are made unfindable for that configure,
 #                and the project is told so (-DLIBOPT_EXPECT_ONLY_EIGEN=ON).
+#  MODE=driver:  checks that the DRIVERS (comma-separated) are installed in
+#                PREFIX/bin, runs the installed stage_mass into WORK_DIR and
+#                checks that it found its plot script.
 function(run)
   execute_process(COMMAND ${ARGN} RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
   if(NOT rc EQUAL 0)
@@ -19,6 +22,27 @@ if(MODE STREQUAL "install")
 endif()
 
 file(REMOVE_RECURSE "${WORK_DIR}")
+if(MODE STREQUAL "driver")
+  string(REPLACE "," ";" DRIVERS "${DRIVERS}")
+  foreach(d IN LISTS DRIVERS)
+    if(NOT EXISTS "${PREFIX}/bin/${d}")
+      message(FATAL_ERROR "driver ${d} was built but not installed to ${PREFIX}/bin")
+    endif()
+  endforeach()
+  if(NOT EXISTS "${PREFIX}/share/libopt/plot.py")
+    message(FATAL_ERROR "plot script not installed to ${PREFIX}/share/libopt/plot.py")
+  endif()
+  # The environment must not point the driver at a script.
+  unset(ENV{LIBOPT_PLOT_SCRIPT})
+  run("${PREFIX}/bin/stage_mass" --output "${WORK_DIR}/out" --quiet)
+  file(READ "${WORK_DIR}/out/summary.json" summary)
+  string(JSON plots GET "${summary}" plots)
+  if(plots MATCHES "plot script not found")
+    message(FATAL_ERROR "the installed stage_mass did not find its plot script: ${plots}")
+  endif()
+  message("installed stage_mass: plots: ${plots}")
+  return()
+endif()
 set(flags "${CXX_FLAGS}")
 if(SANITIZE)
   set(flags "${flags} -fsanitize=address,undefined")

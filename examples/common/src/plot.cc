@@ -10,17 +10,23 @@ namespace driver {
 namespace {
 
 // Where plot.py is looked for, first match wins: $LIBOPT_PLOT_SCRIPT; next to
-// an installed driver (<prefix>/bin/../share/libopt/plot.py, so a relocated
-// installation still finds its own copy); the source tree, for drivers run
-// from the build tree; the configured install location.
+// the driver (<prefix>/bin/../share/libopt/plot.py, so a relocated
+// installation finds its own copy); the source tree, only for a driver run
+// from this build tree's examples/ (an installed one never reads the
+// sources, even when they are still there); the configured install location.
 std::vector<std::string> plot_script_candidates() {
   namespace fs = std::filesystem;
   if (const char* env = std::getenv("LIBOPT_PLOT_SCRIPT")) return {env};
   std::vector<std::string> candidates;
   std::error_code ec;
   const fs::path exe = fs::read_symlink("/proc/self/exe", ec);
-  if (!ec) candidates.push_back((exe.parent_path() / LIBOPT_PLOT_SCRIPT_FROM_BINDIR).lexically_normal().string());
-  candidates.push_back(LIBOPT_PLOT_SCRIPT_SOURCE);
+  if (!ec) {
+    candidates.push_back((exe.parent_path() / LIBOPT_PLOT_SCRIPT_FROM_BINDIR).lexically_normal().string());
+    const std::string build_tree = std::string(LIBOPT_DRIVER_BUILD_DIR) + "/";
+    if (exe.string().compare(0, build_tree.size(), build_tree) == 0) {
+      candidates.push_back(LIBOPT_PLOT_SCRIPT_SOURCE);
+    }
+  }
   candidates.push_back(LIBOPT_PLOT_SCRIPT_INSTALLED);
   return candidates;
 }
