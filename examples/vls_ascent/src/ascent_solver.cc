@@ -87,6 +87,7 @@ void count(const libopt::SolveResult& r, AscentResult* out) {
 Verification vls_verification(const Configuration& c, const libopt::SolveResult& r) {
   Verification v;
   const libopt::Verification& lv = r.verification;
+  v.checks = lv.checks;
   if (const VerificationCheck* e = lv.find("event_residual")) v.boundary_residual_max = e->value;
   v.hamiltonian_max_abs = r.trajectory.max_abs_hamiltonian;
   v.min_hamiltonian_curvature = r.trajectory.min_hamiltonian_curvature;

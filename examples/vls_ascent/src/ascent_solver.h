@@ -21,6 +21,7 @@
 #include <vector>
 
 #include "libopt/trajectory.h"
+#include "libopt/verify.h"
 #include "libopt/problems/vls/ascent.h"
 #include "libopt/status.h"
 
@@ -52,6 +53,7 @@ struct Verification {
   double max_dynamic_pressure_pa = 0.0;
   bool passed = false;
   std::string failures;  // what did not pass
+  std::vector<libopt::VerificationCheck> checks;  // libopt::verify's, each with value and threshold
 };
 
 struct Reachability {

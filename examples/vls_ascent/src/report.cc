@@ -73,6 +73,15 @@ nlohmann::json summary_json(const std::string& config_name, const std::string& m
   s["payload_kg"] = mf - r.config.mission.reference_dry_mass_kg;
   s["staging_times_s"] = staging;
   s["coast_s"] = coast;
+  s["verified"] = r.status == Status::kConverged;
+  json checks = json::array();
+  for (const VerificationCheck& c : v.checks)
+    checks.push_back({{"name", c.name},
+                      {"value", std::isfinite(c.value) ? json(c.value) : json(nullptr)},
+                      {"threshold", c.threshold},
+                      {"passed", c.passed},
+                      {"detail", c.detail}});
+  s["verification_checks"] = checks;
   s["boundary_residual_max"] = v.boundary_residual_max;
   s["hamiltonian_max_abs"] = v.hamiltonian_max_abs;
   s["hamiltonian_min_curvature"] = v.min_hamiltonian_curvature;

@@ -13,6 +13,11 @@ ControlHistory::ControlHistory(const OcpProblem& problem, int phase, const Phase
     for (Eigen::Index j = 1; j < u_.cols(); ++j)
       u_(c, j) = u_(c, j - 1) + std::remainder(u_(c, j) - u_(c, j - 1), 2 * M_PI);
   }
+  const Eigen::Index P = t_.size();
+  triples_ = P >= 3 && P % 2 == 1;
+  for (Eigen::Index j = 1; j < P && triples_; j += 2)
+    triples_ = std::abs(t_(j) - 0.5 * (t_(j - 1) + t_(j + 1))) <= 1e-9 * (1.0 + std::abs(t_(j))) &&
+               t_(j + 1) > t_(j - 1);
   const int m = problem.num_controls(phase);
   lower_ = o.control_lower.size() ? o.control_lower
                                   : Eigen::VectorXd::Constant(m, -std::numeric_limits<double>::infinity());
@@ -28,6 +33,17 @@ Eigen::VectorXd ControlHistory::operator()(double t) const {
   const double* b = t_.data();
   Eigen::Index i = std::upper_bound(b, b + n, t) - b - 1;
   i = std::clamp<Eigen::Index>(i, 0, n - 2);
+  if (triples_) {
+    // Lagrange quadratic through the triple (a, a + 1, a + 2) holding t.
+    const Eigen::Index a = i - i % 2;
+    const double t0 = t_(a), t1 = t_(a + 1), t2 = t_(a + 2), tc = std::clamp(t, t0, t2);
+    const double l0 = (tc - t1) * (tc - t2) / ((t0 - t1) * (t0 - t2));
+    const double l1 = (tc - t0) * (tc - t2) / ((t1 - t0) * (t1 - t2));
+    const double l2 = (tc - t0) * (tc - t1) / ((t2 - t0) * (t2 - t1));
+    for (Eigen::Index c = 0; c < m; ++c)
+      out(c) = std::clamp(l0 * u_(c, a) + l1 * u_(c, a + 1) + l2 * u_(c, a + 2), lower_(c), upper_(c));
+    return out;
+  }
   // Coincident points (a zero-length interval) carry no slope information.
   const double h = t_(i + 1) - t_(i);
   const double s = h > 0 ? std::clamp((t - t_(i)) / h, 0.0, 1.0) : 0.0;

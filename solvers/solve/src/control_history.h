@@ -1,8 +1,11 @@
 #pragma once
 // A phase's control history u(t) through the trajectory's points, for
-// re-simulation: C¹ piecewise-cubic (Catmull–Rom slopes) per control, with
-// angle controls (PhaseOptions::angle_controls) unwrapped along the phase
-// first so that a 2π branch change is not flown as a turn.
+// re-simulation, with angle controls (PhaseOptions::angle_controls)
+// unwrapped along the phase first so that a 2π branch change is not flown
+// as a turn. Points that come in (node, midpoint, node) triples — the
+// direct path's Hermite–Simpson mesh — are interpolated by the quadratic
+// through each triple, the control the NLP itself integrated; other meshes
+// by C¹ piecewise cubics (Catmull–Rom slopes).
 #include <vector>
 
 #include <Eigen/Core>
@@ -22,6 +25,7 @@ class ControlHistory {
   Eigen::VectorXd t_;
   Eigen::MatrixXd u_;  // controls × points (unwrapped)
   Eigen::VectorXd lower_, upper_;
+  bool triples_ = false;
 };
 
 }  // namespace libopt
