@@ -1,5 +1,5 @@
 # Benchmark harness (libopt_bench) and Google Benchmark micro-benchmarks.
-foreach(part harness micro)
+foreach(part harness micro profile)
   if(EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/${part}/CMakeLists.txt")
     add_subdirectory(${part})
   endif()

@@ -208,12 +208,15 @@ DirectResult solve_direct(const OcpProblem& problem, const std::vector<StateGues
 
   IpoptRun run;
   DirectOptions solve_options = options;
+  // Multipliers of the previous mesh's solution, interpolated (none on the
+  // first mesh).
+  std::unique_ptr<direct_internal::WarmStart> warm;
   for (;;) {
     log_if(options.log, LogLevel::kDebug,
            "direct: solving on " + std::to_string(total_nodes(mesh)) + " nodes (" +
                std::to_string(nlp->num_variables()) + " variables, " +
                std::to_string(nlp->num_constraints()) + " constraints)");
-    run = direct_internal::run_ipopt(*nlp, x0, solve_options);
+    run = direct_internal::run_ipopt(*nlp, x0, solve_options, warm.get());
     count_evaluations(run, &sum);
     const bool hessian_nan = run.status == Status::kNanDetected && run.hessian_failed;
     // (Not after the iteration limit: that is the caller's budget.)
@@ -236,6 +239,9 @@ DirectResult solve_direct(const OcpProblem& problem, const std::vector<StateGues
     }
     sum.iterations += run.iterations;
     sum.last_iterations = run.iterations;
+    log_if(options.log, LogLevel::kDebug,
+           "direct: mesh " + std::to_string(sum.refinements) + " solved in " +
+               std::to_string(run.iterations) + " iterations (" + run.ipopt_status + ")");
     sum.ipopt_status = run.ipopt_status;
     sum.mesh_nodes = total_nodes(mesh);
     sum.variables = nlp->num_variables();
@@ -265,6 +271,8 @@ DirectResult solve_direct(const OcpProblem& problem, const std::vector<StateGues
     }
     auto finer = std::make_unique<Transcription>(problem, next);
     x0 = finer->interpolate_from(*nlp, run.x);
+    warm = std::make_unique<direct_internal::WarmStart>(
+        finer->interpolate_multipliers(*nlp, {run.lambda, run.z_lower, run.z_upper}));
     nlp = std::move(finer);
     mesh = std::move(next);
     ++sum.refinements;

@@ -59,8 +59,9 @@ class LogJournal final : public Ipopt::Journal {
 // The TNLP view of a Transcription; holds the per-solve memory.
 class TranscriptionTnlp final : public Ipopt::TNLP {
  public:
-  TranscriptionTnlp(const Transcription& nlp, const Eigen::VectorXd& start, IpoptRun* run)
-      : nlp_(nlp), start_(start), run_(run) {}
+  TranscriptionTnlp(const Transcription& nlp, const Eigen::VectorXd& start, const WarmStart* warm,
+                    IpoptRun* run)
+      : nlp_(nlp), start_(start), warm_(warm), run_(run) {}
 
   bool get_nlp_info(Ipopt::Index& n, Ipopt::Index& m, Ipopt::Index& nnz_jac_g,
                     Ipopt::Index& nnz_h_lag, IndexStyleEnum& index_style) override {
@@ -77,10 +78,15 @@ class TranscriptionTnlp final : public Ipopt::TNLP {
     return true;
   }
   bool get_starting_point(Ipopt::Index n, bool init_x, Ipopt::Number* x, bool init_z,
-                          Ipopt::Number*, Ipopt::Number*, Ipopt::Index, bool init_lambda,
-                          Ipopt::Number*) override {
-    if (init_z || init_lambda) return false;
+                          Ipopt::Number* z_l, Ipopt::Number* z_u, Ipopt::Index m,
+                          bool init_lambda, Ipopt::Number* lambda) override {
+    if ((init_z || init_lambda) && !warm_) return false;
     if (init_x) std::copy(start_.data(), start_.data() + n, x);
+    if (init_z) {
+      std::copy(warm_->z_lower.data(), warm_->z_lower.data() + n, z_l);
+      std::copy(warm_->z_upper.data(), warm_->z_upper.data() + n, z_u);
+    }
+    if (init_lambda) std::copy(warm_->lambda.data(), warm_->lambda.data() + m, lambda);
     return true;
   }
   bool eval_f(Ipopt::Index, const Ipopt::Number* x, bool new_x, Ipopt::Number& f) override {
@@ -111,12 +117,13 @@ class TranscriptionTnlp final : public Ipopt::TNLP {
       return true;
     }
     if (new_x) ws_.valid = false;
-    const bool ok = guard([&] { return nlp_.hessian_values(x, obj_factor, lambda, values); });
+    const bool ok =
+        guard([&] { return nlp_.hessian_values(x, obj_factor, lambda, values, &scratch_); });
     if (!ok && guard([&] { return nlp_.evaluate_first(x, &ws_); })) run_->hessian_failed = true;
     return ok;
   }
   void finalize_solution(Ipopt::SolverReturn, Ipopt::Index n, const Ipopt::Number* x,
-                         const Ipopt::Number*, const Ipopt::Number*, Ipopt::Index m,
+                         const Ipopt::Number* z_l, const Ipopt::Number* z_u, Ipopt::Index m,
                          const Ipopt::Number*, const Ipopt::Number* lambda,
                          Ipopt::Number obj_value, const Ipopt::IpoptData*,
                          Ipopt::IpoptCalculatedQuantities*) override {
@@ -124,6 +131,10 @@ class TranscriptionTnlp final : public Ipopt::TNLP {
     if (x) run_->x = Eigen::Map<const Eigen::VectorXd>(x, n);
     if (lambda) run_->lambda = Eigen::Map<const Eigen::VectorXd>(lambda, m);
     else run_->lambda = Eigen::VectorXd::Zero(m);
+    if (z_l) run_->z_lower = Eigen::Map<const Eigen::VectorXd>(z_l, n);
+    else run_->z_lower = Eigen::VectorXd::Zero(n);
+    if (z_u) run_->z_upper = Eigen::Map<const Eigen::VectorXd>(z_u, n);
+    else run_->z_upper = Eigen::VectorXd::Zero(n);
     run_->objective = obj_value;
   }
 
@@ -146,8 +157,10 @@ class TranscriptionTnlp final : public Ipopt::TNLP {
 
   const Transcription& nlp_;
   const Eigen::VectorXd& start_;
+  const WarmStart* warm_;
   IpoptRun* run_;
   Workspace ws_;
+  HessianScratch scratch_;
   std::string exception_;
 };
 
@@ -216,7 +229,7 @@ Mapped map_status(Ipopt::ApplicationReturnStatus s) {
 }  // namespace
 
 IpoptRun run_ipopt(const Transcription& nlp, const Eigen::VectorXd& start,
-                   const DirectOptions& options) {
+                   const DirectOptions& options, const WarmStart* warm) {
   IpoptRun run;
   Ipopt::SmartPtr<Ipopt::IpoptApplication> app = new Ipopt::IpoptApplication(false);
   if (options.log && options.print_level > 0) {
@@ -233,6 +246,25 @@ IpoptRun run_ipopt(const Transcription& nlp, const Eigen::VectorXd& start,
   opt->SetStringValue("hessian_approximation", options.exact_hessian ? "exact" : "limited-memory");
   opt->SetStringValue("mu_strategy", "adaptive");
   opt->SetIntegerValue("mumps_mem_percent", 100);
+  // Ipopt's default is at least one iterative-refinement step per linear
+  // solve (a MUMPS solve each); the residual test (residual_ratio_max)
+  // still asks for steps whenever the solve is not accurate enough, so the
+  // step quality is unchanged. (MUMPS's own scaling stays on: without it
+  // the VLS solves take more iterations and longer factorizations.)
+  opt->SetIntegerValue("min_refinement_steps", 0);
+  if (warm) {
+    // From the interpolated solution of the previous mesh: its multipliers
+    // instead of a least-squares estimate (a factorization saved), and a
+    // small barrier parameter so that the start is not pushed away from
+    // the active bounds it already satisfies.
+    opt->SetStringValue("warm_start_init_point", "yes");
+    opt->SetNumericValue("warm_start_bound_push", 1e-9);
+    opt->SetNumericValue("warm_start_bound_frac", 1e-9);
+    opt->SetNumericValue("warm_start_slack_bound_push", 1e-9);
+    opt->SetNumericValue("warm_start_slack_bound_frac", 1e-9);
+    opt->SetNumericValue("warm_start_mult_bound_push", 1e-9);
+    opt->SetNumericValue("mu_init", 1e-7);
+  }
   std::istringstream no_options_file;
   Ipopt::ApplicationReturnStatus status = app->Initialize(no_options_file);
   if (status != Ipopt::Solve_Succeeded) {
@@ -242,7 +274,7 @@ IpoptRun run_ipopt(const Transcription& nlp, const Eigen::VectorXd& start,
     run.message = std::string("Ipopt initialisation failed: ") + m.message;
     return run;
   }
-  Ipopt::SmartPtr<TranscriptionTnlp> tnlp = new TranscriptionTnlp(nlp, start, &run);
+  Ipopt::SmartPtr<TranscriptionTnlp> tnlp = new TranscriptionTnlp(nlp, start, warm, &run);
   status = app->OptimizeTNLP(Ipopt::SmartPtr<Ipopt::TNLP>(GetRawPtr(tnlp)));
   const Mapped m = map_status(status);
   run.status = m.status;

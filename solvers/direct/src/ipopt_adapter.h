@@ -21,10 +21,13 @@ struct IpoptRun {
   bool has_solution = false;  // finalize_solution was called
   double objective = 0.0;     // scaled J̃
   Eigen::VectorXd x, lambda;  // primal point and constraint multipliers
+  Eigen::VectorXd z_lower, z_upper;  // bound multipliers
   bool hessian_failed = false;  // the Lagrangian Hessian was not finite where f, g were
 };
 
+// `warm` null: Ipopt's own initialisation (least-squares constraint
+// multipliers, bound multipliers 1).
 IpoptRun run_ipopt(const Transcription& nlp, const Eigen::VectorXd& start,
-                   const DirectOptions& options);
+                   const DirectOptions& options, const WarmStart* warm = nullptr);
 
 }  // namespace libopt::direct_internal

@@ -197,8 +197,8 @@ void Transcription::phase_times(int k, const double* x, double* ta, double* tb) 
 
 void Transcription::event_states(int e, const double* x, Eigen::VectorXd* xm,
                                  Eigen::VectorXd* xp) const {
-  xm->resize(0);
-  xp->resize(0);
+  if (e == 0) xm->resize(0);
+  if (e == num_phases()) xp->resize(0);
   if (e > 0) {
     const int n = phases_[e - 1].n;
     *xm = Eigen::Map<const Eigen::VectorXd>(x + state_index(e - 1, num_points(e - 1) - 1), n);
@@ -258,6 +258,8 @@ bool Transcription::evaluate_first(const double* x, Workspace* ws) const {
   const int N = num_phases();
   ws->points.resize(N);
   ws->events.resize(N + 1);
+  ws->x_minus.resize(N + 1);
+  ws->x_plus.resize(N + 1);
   bool finite = true;
   for (int k = 0; k < N && finite; ++k) {
     const Phase& ph = phases_[k];
@@ -274,10 +276,9 @@ bool Transcription::evaluate_first(const double* x, Workspace* ws) const {
     }
   }
   for (int e = 0; e <= N && finite; ++e) {
-    Eigen::VectorXd xm, xp;
-    event_states(e, x, &xm, &xp);
-    events_[e].evaluate(scaled_event_time(x, e), xm, xp, DerivativeOrder::kFirst, 1.0, nullptr,
-                        &ws->events[e]);
+    event_states(e, x, &ws->x_minus[e], &ws->x_plus[e]);
+    events_[e].evaluate(scaled_event_time(x, e), ws->x_minus[e], ws->x_plus[e], DerivativeOrder::kFirst,
+                        1.0, nullptr, &ws->events[e]);
     finite = ws->events[e].finite;
   }
   ws->valid = true;
@@ -321,17 +322,8 @@ bool Transcription::objective_gradient(const double* x, Workspace* ws, double* g
     double ta, tb;
     phase_times(k, x, &ta, &tb);
     const double h = tb - ta;
-    const Eigen::VectorXd& tn = ph.tau_nodes;
     for (int i = 0; i < num_points(k); ++i) {
-      // Simpson weight of point i per unit phase duration.
-      double q = 0.0;
-      if (i % 2 == 1) {
-        q = 4.0 * (tn(i / 2 + 1) - tn(i / 2)) / 6.0;
-      } else {
-        const int j = i / 2;
-        if (j > 0) q += (tn(j) - tn(j - 1)) / 6.0;
-        if (j + 1 < num_nodes(k)) q += (tn(j + 1) - tn(j)) / 6.0;
-      }
+      const double q = point_weight(k, i);
       const PhaseEvaluation& ev = ws->points[k][i];
       const double tau = ph.tau_points(i), Lt = ev.dL(ph.nz);
       for (int c = 0; c < ph.nz; ++c) grad[state_index(k, i) + c] += h * q * ev.dL(c);
@@ -388,7 +380,8 @@ bool Transcription::jacobian_values(const double* x, Workspace* ws, double* valu
     const int n = ph.n, nz = ph.nz;
     const int nt = (ph.t0 >= 0) + (ph.t1 >= 0);
     const int L = 3 * nz + nt;
-    Eigen::MatrixXd block(2 * n, L);
+    Eigen::MatrixXd& block = ws->block;
+    block.resize(2 * n, L);
     for (int j = 0; j + 1 < num_nodes(k); ++j) {
       const double dtau = ph.tau_nodes(j + 1) - ph.tau_nodes(j);
       block.setZero();
@@ -463,15 +456,17 @@ void Transcription::hessian_structure(int* rows, int* cols) const {
 }
 
 bool Transcription::hessian_values(const double* x, double obj_factor, const double* lambda,
-                                   double* values) const {
+                                   double* values, HessianScratch* scratch) const {
+  HessianScratch temporary;
+  HessianScratch& sc = scratch ? *scratch : temporary;
   std::fill(values, values + hessian_nonzeros(), 0.0);
-  auto scatter = [&](const std::vector<int>& ids, const Eigen::MatrixXd& H) {
+  auto scatter = [&](const std::vector<int>& ids, const auto& H) {
     int id = 0;
     for (Eigen::Index a = 0; a < H.rows(); ++a)
       for (Eigen::Index b = 0; b <= a; ++b) values[ids[id++]] += H(a, b);
   };
-  PhaseEvaluation ev;
-  PhaseWeights w;
+  PhaseEvaluation& ev = sc.point;
+  PhaseWeights& w = sc.weights;
   for (int k = 0; k < num_phases(); ++k) {
     const Phase& ph = phases_[k];
     double ta, tb;
@@ -480,10 +475,12 @@ bool Transcription::hessian_values(const double* x, double obj_factor, const dou
     const int n = ph.n, nz = ph.nz, M = num_nodes(k);
     const bool cost = ph.sp.model().has_running_cost();
     const Eigen::VectorXd& tn = ph.tau_nodes;
+    Eigen::VectorXd& beta = sc.beta;
+    beta.resize(n);
     for (int i = 0; i < num_points(k); ++i) {
       // ℒ_i = h (ρ L̃ + βᵀ f̃) + γᵀ g at this point.
       double rho = 0.0;
-      Eigen::VectorXd beta = Eigen::VectorXd::Zero(n);
+      beta.setZero();
       auto mu = [&](int j) { return Eigen::Map<const Eigen::VectorXd>(lambda + simpson_row(k, j), n); };
       auto eta = [&](int j) { return Eigen::Map<const Eigen::VectorXd>(lambda + hermite_row(k, j), n); };
       if (i % 2 == 1) {
@@ -524,12 +521,15 @@ bool Transcription::hessian_values(const double* x, double obj_factor, const dou
       }
       // Ψ(z, t, h) = h s(z, t) + G(z, t); its Hessian, then mapped to the
       // local variables (z, t̃_a, t̃_b) by t = t̃_a + τ h, h = t̃_b − t̃_a.
-      Eigen::RowVectorXd s = rho * ev.dL + beta.transpose() * ev.df;  // ∂s/∂(x, u, t, p)
-      Eigen::MatrixXd Psi = Eigen::MatrixXd::Zero(nz + 2, nz + 2);
+      sc.s.noalias() = rho * ev.dL;
+      sc.s.noalias() += beta.transpose() * ev.df;  // ∂s/∂(x, u, t, p)
+      Eigen::MatrixXd& Psi = sc.Psi;
+      Psi.setZero(nz + 2, nz + 2);
       Psi.topLeftCorner(nz + 1, nz + 1) = ev.hessian.topLeftCorner(nz + 1, nz + 1);
-      Psi.block(nz + 1, 0, 1, nz + 1) = s.head(nz + 1);
-      Psi.block(0, nz + 1, nz + 1, 1) = s.head(nz + 1).transpose();
-      Eigen::MatrixXd E = Eigen::MatrixXd::Zero(nz + 2, nz + nt);
+      Psi.block(nz + 1, 0, 1, nz + 1) = sc.s.head(nz + 1);
+      Psi.block(0, nz + 1, nz + 1, 1) = sc.s.head(nz + 1).transpose();
+      Eigen::MatrixXd& E = sc.E;
+      E.setZero(nz + 2, nz + nt);
       E.topLeftCorner(nz, nz).setIdentity();
       int c = nz;
       if (ph.t0 >= 0) {
@@ -541,20 +541,23 @@ bool Transcription::hessian_values(const double* x, double obj_factor, const dou
         E(nz, c) = tau;
         E(nz + 1, c) = 1.0;
       }
-      scatter(ph.hess_point[i], E.transpose() * Psi * E);
+      sc.PsiE.noalias() = Psi * E;
+      sc.local.noalias() = E.transpose() * sc.PsiE;
+      scatter(ph.hess_point[i], sc.local);
     }
   }
-  EventEvaluation ee;
+  EventEvaluation& ee = sc.event;
+  sc.x_minus.resize(num_phases() + 1);
+  sc.x_plus.resize(num_phases() + 1);
   for (int e = 0; e <= num_phases(); ++e) {
-    Eigen::VectorXd xm, xp;
-    event_states(e, x, &xm, &xp);
+    event_states(e, x, &sc.x_minus[e], &sc.x_plus[e]);
     const int nc = events_[e].num_constraints();
-    const Eigen::VectorXd nu = Eigen::Map<const Eigen::VectorXd>(lambda + event_row_[e], nc);
-    events_[e].evaluate(scaled_event_time(x, e), xm, xp, DerivativeOrder::kSecond, obj_factor,
-                        &nu, &ee);
+    sc.nu = Eigen::Map<const Eigen::VectorXd>(lambda + event_row_[e], nc);
+    events_[e].evaluate(scaled_event_time(x, e), sc.x_minus[e], sc.x_plus[e], DerivativeOrder::kSecond,
+                        obj_factor, &sc.nu, &ee);
     if (!ee.finite) return false;
     const bool free = time_var_[e] >= 0;
-    const int nx = static_cast<int>(xm.size() + xp.size());
+    const int nx = static_cast<int>(sc.x_minus[e].size() + sc.x_plus[e].size());
     const int off = free ? 0 : 1;
     scatter(hess_event_[e], ee.hessian.block(off, off, nx + free, nx + free));
   }
@@ -748,6 +751,96 @@ Eigen::VectorXd Transcription::interpolate_from(const Transcription& other,
     }
   }
   return z;
+}
+
+double Transcription::point_weight(int k, int i) const {
+  const Eigen::VectorXd& tn = phases_[k].tau_nodes;
+  if (i % 2 == 1) return 4.0 * (tn(i / 2 + 1) - tn(i / 2)) / 6.0;
+  const int j = i / 2;
+  double q = 0.0;
+  if (j > 0) q += (tn(j) - tn(j - 1)) / 6.0;
+  if (j + 1 < num_nodes(k)) q += (tn(j + 1) - tn(j)) / 6.0;
+  return q;
+}
+
+namespace {
+
+// Piecewise-linear interpolation of the columns of `values` (given at the
+// increasing abscissae `at`) at `tau`, constant beyond the ends.
+void interpolate_columns(const Eigen::VectorXd& at, const Eigen::MatrixXd& values, double tau,
+                         Eigen::Ref<Eigen::VectorXd> out) {
+  const Eigen::Index P = at.size();
+  if (P == 1 || tau <= at(0)) {
+    out = values.col(0);
+    return;
+  }
+  if (tau >= at(P - 1)) {
+    out = values.col(P - 1);
+    return;
+  }
+  const Eigen::Index j = std::upper_bound(at.data(), at.data() + P, tau) - at.data() - 1;
+  const double s = (tau - at(j)) / (at(j + 1) - at(j));
+  out = (1.0 - s) * values.col(j) + s * values.col(j + 1);
+}
+
+}  // namespace
+
+WarmStart Transcription::interpolate_multipliers(const Transcription& other,
+                                                 const WarmStart& from) const {
+  WarmStart w;
+  w.lambda = Eigen::VectorXd::Zero(ncon_);
+  w.z_lower = Eigen::VectorXd::Zero(nvar_);
+  w.z_upper = Eigen::VectorXd::Zero(nvar_);
+  for (int e = 0; e <= num_phases(); ++e) {
+    const int nc = events_[e].num_constraints();
+    w.lambda.segment(event_row_[e], nc) = from.lambda.segment(other.event_row_[e], nc);
+    if (time_var_[e] >= 0) {
+      w.z_lower(time_var_[e]) = from.z_lower(other.time_var_[e]);
+      w.z_upper(time_var_[e]) = from.z_upper(other.time_var_[e]);
+    }
+  }
+  for (int k = 0; k < num_phases(); ++k) {
+    const Phase& ph = phases_[k];
+    const Phase& op = other.phases_[k];
+    const int n = ph.n, Mo = other.num_nodes(k), Po = other.num_points(k);
+    if (ph.order_row >= 0) w.lambda(ph.order_row) = from.lambda(op.order_row);
+    // Defect multipliers as functions of the interval midpoints' τ.
+    Eigen::VectorXd mid(Mo - 1);
+    Eigen::MatrixXd mu(n, Mo - 1), eta(n, Mo - 1);
+    for (int j = 0; j + 1 < Mo; ++j) {
+      const double dtau = op.tau_nodes(j + 1) - op.tau_nodes(j);
+      mid(j) = op.tau_points(2 * j + 1);
+      mu.col(j) = from.lambda.segment(other.simpson_row(k, j), n);
+      eta.col(j) = from.lambda.segment(other.hermite_row(k, j), n) / dtau;
+    }
+    for (int j = 0; j + 1 < num_nodes(k); ++j) {
+      const double dtau = ph.tau_nodes(j + 1) - ph.tau_nodes(j);
+      const double tau = ph.tau_points(2 * j + 1);
+      interpolate_columns(mid, mu, tau, w.lambda.segment(simpson_row(k, j), n));
+      interpolate_columns(mid, eta, tau, w.lambda.segment(hermite_row(k, j), n));
+      w.lambda.segment(hermite_row(k, j), n) *= dtau;
+    }
+    // Path and bound multipliers as densities over the points.
+    Eigen::MatrixXd gamma(ph.ng, Po), zl(ph.nz, Po), zu(ph.nz, Po);
+    for (int i = 0; i < Po; ++i) {
+      const double q = other.point_weight(k, i);
+      if (ph.ng > 0) gamma.col(i) = from.lambda.segment(other.path_row(k, i), ph.ng) / q;
+      zl.col(i) = from.z_lower.segment(other.state_index(k, i), ph.nz) / q;
+      zu.col(i) = from.z_upper.segment(other.state_index(k, i), ph.nz) / q;
+    }
+    for (int i = 0; i < num_points(k); ++i) {
+      const double q = point_weight(k, i), tau = ph.tau_points(i);
+      if (ph.ng > 0) {
+        interpolate_columns(op.tau_points, gamma, tau, w.lambda.segment(path_row(k, i), ph.ng));
+        w.lambda.segment(path_row(k, i), ph.ng) *= q;
+      }
+      interpolate_columns(op.tau_points, zl, tau, w.z_lower.segment(state_index(k, i), ph.nz));
+      interpolate_columns(op.tau_points, zu, tau, w.z_upper.segment(state_index(k, i), ph.nz));
+      w.z_lower.segment(state_index(k, i), ph.nz) *= q;
+      w.z_upper.segment(state_index(k, i), ph.nz) *= q;
+    }
+  }
+  return w;
 }
 
 void Transcription::costates(const double* x, const double* lambda,

@@ -11,6 +11,7 @@
 
 #include <Eigen/Core>
 
+#include "libopt/event.h"
 #include "libopt/ocp.h"
 #include "libopt/phase.h"
 #include "libopt/scaling.h"
@@ -21,8 +22,28 @@ namespace libopt::direct_internal {
 struct Workspace {
   std::vector<std::vector<PhaseEvaluation>> points;  // [phase][point]
   std::vector<EventEvaluation> events;
+  std::vector<Eigen::VectorXd> x_minus, x_plus;  // event states, per event
+  Eigen::MatrixXd block;            // Jacobian of one interval's defects
   bool valid = false;  // evaluations belong to the current x
   bool finite = true;
+};
+
+// Memory of the Hessian evaluation, kept across calls so that the
+// callback does not allocate once the sizes are known.
+struct HessianScratch {
+  PhaseEvaluation point;
+  EventEvaluation event;
+  PhaseWeights weights;
+  std::vector<Eigen::VectorXd> x_minus, x_plus;  // per event
+  Eigen::VectorXd beta, nu;
+  Eigen::RowVectorXd s;
+  Eigen::MatrixXd Psi, E, PsiE, local;
+};
+
+// Multipliers to start Ipopt from (warm_start_init_point): the constraint
+// multipliers and the lower/upper bound multipliers of every variable.
+struct WarmStart {
+  Eigen::VectorXd lambda, z_lower, z_upper;
 };
 
 // `angle` shifted by a multiple of 2π to lie within π of `reference`.
@@ -66,8 +87,9 @@ class Transcription {
   void jacobian_structure(int* rows, int* cols) const;
   bool jacobian_values(const double* x, Workspace* ws, double* values) const;
   void hessian_structure(int* rows, int* cols) const;  // lower triangle
-  bool hessian_values(const double* x, double obj_factor, const double* lambda,
-                      double* values) const;
+  // `scratch` null: a temporary one.
+  bool hessian_values(const double* x, double obj_factor, const double* lambda, double* values,
+                      HessianScratch* scratch = nullptr) const;
 
   // Initial point: states from `guess` (physical; null → automatic), the
   // controls from their bounds, free times from the problem.
@@ -75,6 +97,13 @@ class Transcription {
   // `x` of `other` (a solution on another mesh of the same problem)
   // interpolated onto this mesh (Hermite states, quadratic controls).
   Eigen::VectorXd interpolate_from(const Transcription& other, const Eigen::VectorXd& x) const;
+  // The multipliers of `other`'s solution on this mesh. Per point they are
+  // densities in τ times the local quadrature weight: Simpson-defect
+  // multipliers are costates (mesh-independent), Hermite-defect ones scale
+  // with the interval, path and bound multipliers with the point's Simpson
+  // weight; they are interpolated linearly in τ as such densities. Event,
+  // duration and time-bound multipliers carry over unchanged.
+  WarmStart interpolate_multipliers(const Transcription& other, const WarmStart& from) const;
   // Error estimate per interval of phase k (see direct.h); max over all in *max.
   std::vector<Eigen::VectorXd> error_estimate(const double* x, double* max) const;
   // Scaled costate estimates at every point of phase k, and ν̃ per event,
@@ -100,6 +129,8 @@ class Transcription {
   std::vector<int> event_locals(int e) const;
   void phase_times(int k, const double* x, double* ta, double* tb) const;
   void event_states(int e, const double* x, Eigen::VectorXd* xm, Eigen::VectorXd* xp) const;
+  // Simpson weight of point i of phase k per unit phase duration.
+  double point_weight(int k, int i) const;
   // Interpolants of phase k's solution at τ (scaled states, controls).
   void interpolate(int k, const double* x, double tau, Eigen::VectorXd* xs,
                    Eigen::VectorXd* u, Eigen::VectorXd* dxs_dtau) const;

@@ -1,0 +1,5 @@
+# direct_profile: repeats one direct solve (orbit transfer or VLS thesis) so
+# that a sampling profiler (perf record) sees only that path. See
+# benchmarks/README.md.
+add_executable(direct_profile direct_profile.cc)
+target_link_libraries(direct_profile PRIVATE vls_ascent_lib libopt::orbit_raising libopt::direct)
