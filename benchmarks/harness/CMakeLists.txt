@@ -9,10 +9,13 @@ add_executable(libopt_bench
   orbit_cases.cc
   lq_cases.cc
   staging_cases.cc
-  vls_cases.cc)
+  vls_cases.cc
+  scipy_cases.cc)
+target_compile_definitions(libopt_bench PRIVATE
+  LIBOPT_SCIPY_ORBIT_SCRIPT="${PROJECT_SOURCE_DIR}/benchmarks/scipy/orbit_transfer_solve_bvp.py")
 # examples/ on the path for "stage_mass/cases.h": the stage_mass driver's
 # header has the same file name as this harness's cases.h.
 target_include_directories(libopt_bench PRIVATE ${PROJECT_SOURCE_DIR}/examples)
 target_link_libraries(libopt_bench PRIVATE vls_ascent_lib stage_mass_cases libopt::orbit_raising
-  libopt::lqr libopt::riccati libopt::collocation libopt::shooting libopt::direct libopt_driver
+  libopt::lqr libopt::riccati libopt::collocation libopt::shooting libopt::direct libopt_driver nlohmann_json::nlohmann_json
   Threads::Threads)

@@ -8,6 +8,7 @@ std::vector<Case> all_cases(const std::vector<int>& threads, bool quick) {
     for (Case& c : more) cases.push_back(std::move(c));
   };
   append(orbit_cases(threads, quick));
+  if (!quick) append(scipy_cases());
   append(lq_cases(quick));
   append(staging_cases(quick));
   if (!quick) append(vls_cases(threads));

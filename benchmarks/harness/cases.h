@@ -24,6 +24,9 @@ struct Outcome {
   std::int64_t function_evaluations = kNotCounted;
   std::int64_t jacobian_evaluations = kNotCounted;
   std::int64_t hessian_evaluations = kNotCounted;  // direct (Ipopt) only
+  // External baselines time themselves (without interpreter start-up):
+  // when set (≥ 0) the harness takes this instead of its own clock.
+  double self_timed_s = -1.0;
 };
 
 struct Case {
@@ -41,6 +44,8 @@ std::vector<Case> orbit_cases(const std::vector<int>& threads, bool quick);
 std::vector<Case> lq_cases(bool quick);
 std::vector<Case> staging_cases(bool quick);
 std::vector<Case> vls_cases(const std::vector<int>& threads);
+// The SciPy baseline (benchmarks/scipy) when a python3 with SciPy exists.
+std::vector<Case> scipy_cases();
 
 // Every applicable (problem, method) pair, each problem's reference method
 // first; shooting once per thread count. `quick` keeps the cheap cases only

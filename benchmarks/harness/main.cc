@@ -50,7 +50,8 @@ bench::Row measure(const bench::Case& c, int warmup, int repeat) {
   for (int i = 0; i < repeat; ++i) {
     const auto t0 = std::chrono::steady_clock::now();
     outcomes.push_back(c.run());
-    times.push_back(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
+    const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    times.push_back(outcomes.back().self_timed_s >= 0.0 ? outcomes.back().self_timed_s : wall);
   }
   row.outcome = outcomes.back();
   for (const bench::Outcome& o : outcomes) row.identical_runs = row.identical_runs && same_answer(o, row.outcome);

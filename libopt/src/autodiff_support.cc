@@ -1,5 +1,5 @@
-// Seeding and read-out of the AD scalar types used by PhaseAdapter and
-// EventAdapter. Results built only from constants carry derivative vectors
+// Seeding and read-out of the dynamically sized AD scalar types (the
+// fallback of PhaseAdapter and EventAdapter above the fixed sizes). Results built only from constants carry derivative vectors
 // of size zero; they read as zero derivatives.
 #include <cmath>
 
@@ -68,27 +68,18 @@ bool finite(const M& m) {
 
 }  // namespace
 
-void seed(Ad1& s, double v, int index, int count) { seed_first(s, v, index, count); }
-void seed(Ad2& s, double v, int index, int count) { seed_second<Ad2, Ad1>(s, v, index, count); }
 void seed(AdDyn1& s, double v, int index, int count) { seed_first(s, v, index, count); }
 void seed(AdDyn2& s, double v, int index, int count) {
   seed_second<AdDyn2, AdDyn1>(s, v, index, count);
 }
-double ad_value(const Ad1& s) { return s.value(); }
-double ad_value(const Ad2& s) { return s.value().value(); }
 double ad_value(const AdDyn1& s) { return s.value(); }
 double ad_value(const AdDyn2& s) { return s.value().value(); }
-void ad_gradient(const Ad1& s, int count, double* row) { gradient_first(s, count, row); }
-void ad_gradient(const Ad2& s, int count, double* row) { gradient_first(s.value(), count, row); }
 void ad_gradient(const AdDyn1& s, int count, double* row) { gradient_first(s, count, row); }
 void ad_gradient(const AdDyn2& s, int count, double* row) {
   gradient_first(s.value(), count, row);
 }
-void ad_hessian(const Ad2& s, int count, Eigen::MatrixXd& h) { hessian_second(s, count, h); }
 void ad_hessian(const AdDyn2& s, int count, Eigen::MatrixXd& h) { hessian_second(s, count, h); }
 
-void normalize(Ad1& s, int count) { fill_to(s.derivatives(), count); }
-void normalize(Ad2& s, int count) { normalize_second(s, count); }
 void normalize(AdDyn1& s, int count) { fill_to(s.derivatives(), count); }
 void normalize(AdDyn2& s, int count) { normalize_second(s, count); }
 

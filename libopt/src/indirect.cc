@@ -15,6 +15,17 @@ IndirectMpbvp::IndirectMpbvp(OcpProblem statement, IndirectOptions options)
   const OcpProblem& problem = problem_;
   const std::string why = problem.validate();
   if (!why.empty()) throw std::invalid_argument("invalid problem: " + why);
+  // The control solve and costate equations use fixed-size workspaces.
+  for (int k = 0; k < problem.num_phases(); ++k) {
+    const PhaseModel& m = problem.phase(k);
+    const int nv = m.num_variables(PhaseVariables::kAll, problem.num_parameters());
+    if (m.num_states() > kMaxPhaseVariables || m.num_controls() > kMaxPhaseVariables ||
+        m.num_path_constraints() > kMaxPhaseVariables || nv > kMaxPhaseVariables)
+      throw std::invalid_argument(
+          "invalid problem: phase " + std::to_string(k) + " has states + controls + 1 + parameters = " +
+          std::to_string(nv) + "; the indirect path holds at most " +
+          std::to_string(kMaxPhaseVariables) + " (solve_direct has no limit)");
+  }
   for (int k = 0; k < problem.num_phases(); ++k) phases_.emplace_back(problem, k);
   for (int e = 0; e < problem.num_events(); ++e) events_.emplace_back(problem, e);
   // Linkage dimensions must match the phases they join.

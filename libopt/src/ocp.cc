@@ -147,18 +147,6 @@ std::string OcpProblem::validate() const {
     const int n = m.num_states(), nu = m.num_controls();
     if (n <= 0) return where + ": needs at least one state";
     if (nu < 0 || m.num_path_constraints() < 0) return where + ": negative dimension";
-    if (n > kMaxPhaseVariables || nu > kMaxPhaseVariables ||
-        m.num_path_constraints() > kMaxPhaseVariables) {
-      return where + ": more than " + std::to_string(kMaxPhaseVariables) +
-             " states, controls or path constraints";
-    }
-    if (m.num_variables(PhaseVariables::kAll, static_cast<int>(parameters_.size())) >
-        kMaxPhaseVariables) {
-      why << where << ": states + controls + 1 + parameters = "
-          << m.num_variables(PhaseVariables::kAll, static_cast<int>(parameters_.size()))
-          << " exceeds the AD limit " << kMaxPhaseVariables;
-      return why.str();
-    }
     if (o.state_scale.size() && (o.state_scale.size() != n || !positive_finite(o.state_scale)))
       return where + ": state_scale must have " + std::to_string(n) + " positive entries";
     auto check_bounds = [&](const Eigen::VectorXd& lo, const Eigen::VectorXd& hi, int size,

@@ -25,9 +25,10 @@ void ScaledPhase::evaluate(double t, const Eigen::Ref<const Eigen::VectorXd>& x,
                            PhaseVariables vars, const PhaseWeights* weights,
                            PhaseEvaluation* out) const {
   // Called at every collocation point and in every step of the control
-  // solve: the scratch vectors live on the stack (fixed maximum size) and
+  // solve: the scratch vectors are reused per thread (any size) and
   // the scaling is applied in place, so that nothing is allocated here.
-  const Vec<double> xp = x.cwiseProduct(D_);
+  thread_local Eigen::VectorXd xp;  // keeps its storage: no allocation per call
+  xp = x.cwiseProduct(D_);
   // S̃ = w_L L̃ + w_fᵀ f̃ + w_gᵀ g̃ equals S with these physical weights
   // (reused per thread: their vectors keep their storage).
   thread_local PhaseWeights physical;
@@ -45,7 +46,8 @@ void ScaledPhase::evaluate(double t, const Eigen::Ref<const Eigen::VectorXd>& x,
   if (order == DerivativeOrder::kValue) return;
   // Chain factors of the derivative columns: x̃ → D, t̃ → T.
   const int nv = static_cast<int>(out->df.cols());
-  Vec<double> c = Vec<double>::Ones(nv);
+  thread_local Eigen::VectorXd c;
+  c.setOnes(nv);
   if (vars == PhaseVariables::kAll) {
     c.head(n_) = D_;
     c(n_ + m_) = T_;

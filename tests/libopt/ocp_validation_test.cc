@@ -70,12 +70,13 @@ TEST_CASE("dimension mismatches in the statement are rejected") {
     ocp.set_event(1, make_event(Fix{1}), EventTime::fixed(1.0));
     CHECK_THAT(ocp.validate(), Catch::Contains("control bounds of component 0 are NaN or not ordered"));
   }
-  SECTION("too many variables for the AD limit") {
+  SECTION("no AD limit on the size of a phase (the indirect path has one)") {
     OcpProblem ocp;
     ocp.add_phase(make_phase(Integrator{kMaxPhaseVariables}));
     ocp.set_event(0, make_event(Fix{1}), EventTime::fixed(0.0));
     ocp.set_event(1, make_event(Fix{1}), EventTime::fixed(1.0));
-    CHECK_THAT(ocp.validate(), Catch::Contains("exceeds the AD limit"));
+    CHECK(ocp.validate().empty());
+    CHECK_THROWS_WITH(IndirectMpbvp(ocp), Catch::Contains("the indirect path holds at most"));
   }
   SECTION("event times out of order") {
     OcpProblem ocp = one_phase();

@@ -3,45 +3,63 @@
 // AutoDiffScalar, nested for second derivatives, as Drake does).
 //
 // Problem functions are written once as templates over the scalar type T and
-// are evaluated with T = double, Ad1 (first derivatives) and Ad2 (first and
-// second derivatives). Phase functions use derivative vectors of fixed
-// maximum size, so evaluating them never allocates; boundary (event)
-// functions are evaluated rarely and use dynamically sized vectors.
+// are evaluated with T = double and with first- and second-order AD types.
+// The adapters (phase.h, event.h) pick the AD type by the number of
+// differentiated variables: fixed-size derivative vectors of 1, 2, 8, 16 or
+// 24 slots (no allocation, small objects), and above 24 dynamically sized
+// ones (no limit on the size of a phase; slower, every operation allocates).
+
+#include <type_traits>
 
 #include <Eigen/Core>
 #include <unsupported/Eigen/AutoDiff>
 
 namespace libopt {
 
-// Largest number of variables a phase function is differentiated for:
-// states + controls + time + static parameters of one phase.
-inline constexpr int kMaxPhaseVariables = 16;
-
-// Vectors handed to problem functions: dynamic size with a fixed maximum,
-// so that no evaluation allocates. A phase has at most kMaxPhaseVariables
-// states, controls or path constraints.
-template <class T>
-using Vec = Eigen::Matrix<T, Eigen::Dynamic, 1, 0, kMaxPhaseVariables, 1>;
-
-using AdDerivatives = Eigen::Matrix<double, Eigen::Dynamic, 1, 0, kMaxPhaseVariables, 1>;
-using Ad1 = Eigen::AutoDiffScalar<AdDerivatives>;
-using Ad2Derivatives = Eigen::Matrix<Ad1, Eigen::Dynamic, 1, 0, kMaxPhaseVariables, 1>;
-using Ad2 = Eigen::AutoDiffScalar<Ad2Derivatives>;
-
-// Fixed-size variants for phase functions of few variables: N derivative
-// slots of which the first `count` are seeded (the rest stay zero). No size
-// bookkeeping and small objects make them an order of magnitude faster than
-// Ad1/Ad2 (e.g. the control solve, differentiated in the controls only).
+// Fixed-size AD types: N derivative slots of which the first `count` are
+// seeded (the rest stay zero).
 template <int N>
 using AdFixed1 = Eigen::AutoDiffScalar<Eigen::Matrix<double, N, 1>>;
 template <int N>
 using AdFixed2 = Eigen::AutoDiffScalar<Eigen::Matrix<AdFixed1<N>, N, 1>>;
 
-// Dynamically sized variants for event (boundary) functions.
+// Dynamically sized AD types: the fallback above the largest fixed size.
 using AdDynDerivatives = Eigen::VectorXd;
 using AdDyn1 = Eigen::AutoDiffScalar<AdDynDerivatives>;
 using AdDyn2Derivatives = Eigen::Matrix<AdDyn1, Eigen::Dynamic, 1>;
 using AdDyn2 = Eigen::AutoDiffScalar<AdDyn2Derivatives>;
+
+// The largest fixed derivative size; more variables use AdDyn1/AdDyn2.
+inline constexpr int kMaxFixedAdVariables = 24;
+
+// Inline capacity of Vec<double>: problem functions evaluated in double
+// never allocate for vectors up to this size. Larger phases or events are
+// evaluated in AdDyn1 without derivatives instead (values only).
+inline constexpr int kVecCapacity = 32;
+
+// Largest phase (states, controls, path constraints, and states + controls
+// + 1 + parameters) the indirect layer's fixed-size workspaces hold
+// (IndirectMpbvp rejects larger ones). The direct path has no such limit.
+inline constexpr int kMaxPhaseVariables = 16;
+
+namespace internal {
+template <class T>
+struct VecStorage {
+  // AD vectors are handed out by the adapters from storage they reuse, so
+  // they are dynamic (an AdFixed2<24> is 5 kB: a fixed maximum would put
+  // hundreds of kB on the stack).
+  static constexpr int capacity = Eigen::Dynamic;
+};
+template <>
+struct VecStorage<double> {
+  static constexpr int capacity = kVecCapacity;
+};
+}  // namespace internal
+
+// Vectors handed to problem functions (x, u, p, dxdt, g, ψ): dynamic size;
+// for double with the inline capacity kVecCapacity.
+template <class T>
+using Vec = Eigen::Matrix<T, Eigen::Dynamic, 1, 0, internal::VecStorage<T>::capacity, 1>;
 
 // The double value of any of the scalar types (for branching in problem
 // code, e.g. on a regime boundary; never differentiate through it).

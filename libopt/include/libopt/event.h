@@ -15,6 +15,7 @@
 //   template <class T> T cost(const T& t, const Vec<T>& x_minus,
 //       const Vec<T>& x_plus, const Vec<T>& p) const;
 
+#include <algorithm>
 #include <memory>
 #include <type_traits>
 #include <utility>
@@ -60,16 +61,7 @@ struct HasEventCost<E, std::void_t<decltype(std::declval<const E&>().cost(
                            std::declval<const Vec<double>&>(),
                            std::declval<const Vec<double>&>()))>> : std::true_type {};
 
-void seed(AdDyn1& s, double v, int index, int count);
-void seed(AdDyn2& s, double v, int index, int count);
-double ad_value(const AdDyn1& s);
-double ad_value(const AdDyn2& s);
-void ad_gradient(const AdDyn1& s, int count, double* row);
-void ad_gradient(const AdDyn2& s, int count, double* row);
-void ad_hessian(const AdDyn2& s, int count, Eigen::MatrixXd& h);
 bool all_finite(const EventEvaluation& e);
-void normalize(AdDyn1& s, int count);
-void normalize(AdDyn2& s, int count);
 
 }  // namespace internal
 
@@ -85,20 +77,31 @@ class EventAdapter final : public EventModel {
                 const Eigen::Ref<const Eigen::VectorXd>& p, DerivativeOrder order,
                 double cost_weight, const Eigen::VectorXd* nu,
                 EventEvaluation* out) const override {
+    // Derivatives in the smallest AD type for 1 + |x⁻| + |x⁺| + |p| variables.
+    const int nv = static_cast<int>(1 + x_minus.size() + x_plus.size() + p.size());
     switch (order) {
-      case DerivativeOrder::kValue: {
-        Vec<double> xm = x_minus, xp = x_plus, pv = p, psi;
-        double phi = 0.0;
-        call(t, xm, xp, pv, psi, phi);
-        out->psi = psi;
-        out->phi = phi;
+      case DerivativeOrder::kValue:
+        if (std::max({x_minus.size(), x_plus.size(), p.size(), Eigen::Index(num_constraints())}) <=
+            kVecCapacity) {
+          Vec<double> xm = x_minus, xp = x_plus, pv = p, psi;
+          double phi = 0.0;
+          call(t, xm, xp, pv, psi, phi);
+          out->psi = psi;
+          out->phi = phi;
+        } else {
+          // Beyond Vec<double>'s inline capacity: AD without derivatives.
+          evaluate_ad<AdDyn1>(t, x_minus, x_plus, p, cost_weight, nu, out, /*values_only=*/true);
+        }
         break;
-      }
       case DerivativeOrder::kFirst:
-        evaluate_ad<AdDyn1>(t, x_minus, x_plus, p, cost_weight, nu, out);
+        internal::with_ad_type<1>(nv, [&](auto s) {
+          evaluate_ad<decltype(s)>(t, x_minus, x_plus, p, cost_weight, nu, out);
+        });
         break;
       case DerivativeOrder::kSecond:
-        evaluate_ad<AdDyn2>(t, x_minus, x_plus, p, cost_weight, nu, out);
+        internal::with_ad_type<2>(nv, [&](auto s) {
+          evaluate_ad<decltype(s)>(t, x_minus, x_plus, p, cost_weight, nu, out);
+        });
         break;
     }
     out->finite = internal::all_finite(*out);
@@ -121,25 +124,37 @@ class EventAdapter final : public EventModel {
   void evaluate_ad(double t, const Eigen::Ref<const Eigen::VectorXd>& x_minus,
                    const Eigen::Ref<const Eigen::VectorXd>& x_plus,
                    const Eigen::Ref<const Eigen::VectorXd>& p, double cost_weight,
-                   const Eigen::VectorXd* nu, EventEvaluation* out) const {
+                   const Eigen::VectorXd* nu, EventEvaluation* out,
+                   bool values_only = false) const {
     const int nm = static_cast<int>(x_minus.size()), npl = static_cast<int>(x_plus.size()),
               np = static_cast<int>(p.size());
-    const int nv = 1 + nm + npl + np;
-    Vec<S> xm(nm), xp(npl), ps(np), psi;
-    S ts, phi;
+    const int nv = values_only ? 0 : 1 + nm + npl + np;
+    internal::AdScratch<S, 1>& scratch = internal::AdScratch<S, 1>::get();
+    Vec<S>&xm = scratch.a, &xp = scratch.b, &ps = scratch.c, &psi = scratch.d;
+    S &ts = scratch.s0, &phi = scratch.s1;
+    xm.resize(nm);
+    xp.resize(npl);
+    ps.resize(np);
     int k = 0;
-    internal::seed(ts, t, k++, nv);
-    for (int i = 0; i < nm; ++i) internal::seed(xm(i), x_minus(i), k++, nv);
-    for (int i = 0; i < npl; ++i) internal::seed(xp(i), x_plus(i), k++, nv);
-    for (int i = 0; i < np; ++i) internal::seed(ps(i), p(i), k++, nv);
+    const auto next = [&]() { return values_only ? -1 : k++; };
+    internal::seed(ts, t, next(), nv);
+    for (int i = 0; i < nm; ++i) internal::seed(xm(i), x_minus(i), next(), nv);
+    for (int i = 0; i < npl; ++i) internal::seed(xp(i), x_plus(i), next(), nv);
+    for (int i = 0; i < np; ++i) internal::seed(ps(i), p(i), next(), nv);
     call(ts, xm, xp, ps, psi, phi);
     for (int i = 0; i < psi.size(); ++i) internal::normalize(psi(i), nv);
     internal::normalize(phi, nv);
     const int nc = static_cast<int>(psi.size());
     out->psi.resize(nc);
+    if (values_only) {
+      for (int i = 0; i < nc; ++i) out->psi(i) = internal::ad_value(psi(i));
+      out->phi = internal::ad_value(phi);
+      return;
+    }
     out->dpsi.resize(nc, nv);
     out->dphi.resize(nv);
-    Eigen::Matrix<double, 1, Eigen::Dynamic> row(nv);
+    thread_local Eigen::RowVectorXd row;
+    row.resize(nv);
     for (int i = 0; i < nc; ++i) {
       out->psi(i) = internal::ad_value(psi(i));
       internal::ad_gradient(psi(i), nv, row.data());
@@ -147,8 +162,8 @@ class EventAdapter final : public EventModel {
     }
     out->phi = internal::ad_value(phi);
     internal::ad_gradient(phi, nv, out->dphi.data());
-    if constexpr (std::is_same_v<S, AdDyn2>) {
-      S sum;
+    if constexpr (internal::kSecondOrder<S>) {
+      S& sum = scratch.s2;
       internal::seed(sum, 0.0, -1, nv);
       if (cost_weight != 0.0) sum += cost_weight * phi;
       if (nu) {

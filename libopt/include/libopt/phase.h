@@ -19,6 +19,7 @@
 //       Eigen::VectorXd& u) const;   // closed-form hook for the indirect
 //                                    // path's control solve (a start point)
 
+#include <algorithm>
 #include <memory>
 #include <string>
 #include <type_traits>
@@ -108,24 +109,24 @@ struct HasControlGuess<P, std::void_t<decltype(std::declval<const P&>().control_
                               std::declval<const Eigen::VectorXd&>(),
                               std::declval<Eigen::VectorXd&>()))>> : std::true_type {};
 
-// Seeds scalar `s` of type Ad1/Ad2 as variable `index` of `count` with
-// value `v` (index < 0: a constant).
-void seed(Ad1& s, double v, int index, int count);
-void seed(Ad2& s, double v, int index, int count);
+// Seeds scalar `s` of a dynamically sized AD type as variable `index` of
+// `count` with value `v` (index < 0: a constant).
+void seed(AdDyn1& s, double v, int index, int count);
+void seed(AdDyn2& s, double v, int index, int count);
 // Reads value / gradient / Hessian of a result (sizes may be zero for
 // results the user built from constants only).
-double ad_value(const Ad1& s);
-double ad_value(const Ad2& s);
-void ad_gradient(const Ad1& s, int count, double* row);
-void ad_gradient(const Ad2& s, int count, double* row);
-void ad_hessian(const Ad2& s, int count, Eigen::MatrixXd& h);
+double ad_value(const AdDyn1& s);
+double ad_value(const AdDyn2& s);
+void ad_gradient(const AdDyn1& s, int count, double* row);
+void ad_gradient(const AdDyn2& s, int count, double* row);
+void ad_hessian(const AdDyn2& s, int count, Eigen::MatrixXd& h);
 bool all_finite(const PhaseEvaluation& e);
 // Gives every derivative vector of `s` (at both levels) the full size
 // `count`, filling with zeros. Results the user built from constants carry
 // empty derivative vectors, and Eigen's AutoDiffScalar mis-sizes sums such
 // as `full + w * empty` of nested types; normalised operands avoid that.
-void normalize(Ad1& s, int count);
-void normalize(Ad2& s, int count);
+void normalize(AdDyn1& s, int count);
+void normalize(AdDyn2& s, int count);
 
 // The same for the fixed-size types (count ≤ N; slots beyond count are 0).
 template <int N>
@@ -162,6 +163,40 @@ void normalize(AdFixed1<N>&, int) {}
 template <int N>
 void normalize(AdFixed2<N>&, int) {}
 
+// Calls `f` with a value of the smallest AD type of order `order` (1 or 2)
+// that holds `nv` variables: fixed sizes 1, 2 (second order), 8, 16, 24,
+// else the dynamically sized type. `f` receives a default-constructed
+// scalar only for its type.
+template <int Order, class F>
+void with_ad_type(int nv, F&& f) {
+  if constexpr (Order == 1) {
+    if (nv <= 8) f(AdFixed1<8>());
+    else if (nv <= 16) f(AdFixed1<16>());
+    else if (nv <= kMaxFixedAdVariables) f(AdFixed1<kMaxFixedAdVariables>());
+    else f(AdDyn1());
+  } else {
+    if (nv == 1) f(AdFixed2<1>());
+    else if (nv == 2) f(AdFixed2<2>());
+    else if (nv <= 8) f(AdFixed2<8>());
+    else if (nv <= 16) f(AdFixed2<16>());
+    else if (nv <= kMaxFixedAdVariables) f(AdFixed2<kMaxFixedAdVariables>());
+    else f(AdDyn2());
+  }
+}
+
+// Vectors of AD scalars reused across evaluations on one thread (per scalar
+// type; Tag keeps phase and event evaluations apart, whose sizes differ),
+// so that evaluating never allocates once the sizes are known.
+template <class S, int Tag = 0>
+struct AdScratch {
+  Vec<S> a, b, c, d, e;
+  S s0, s1, s2;
+  static AdScratch& get() {
+    thread_local AdScratch scratch;
+    return scratch;
+  }
+};
+
 // Second-order scalar types have AD scalars as derivative entries.
 template <class S>
 inline constexpr bool kSecondOrder = !std::is_same_v<typename S::DerType::Scalar, double>;
@@ -170,9 +205,6 @@ inline constexpr bool kSecondOrder = !std::is_same_v<typename S::DerType::Scalar
 
 template <class UserPhase>
 class PhaseAdapter final : public PhaseModel {
-  // Up to this many variables, derivatives use the fixed-size AD types.
-  static constexpr int kSmallVariables = 8;
-
  public:
   explicit PhaseAdapter(UserPhase phase) : phase_(std::move(phase)) {}
 
@@ -204,24 +236,25 @@ class PhaseAdapter final : public PhaseModel {
                 PhaseEvaluation* out) const override {
     const int nv = num_variables(vars, static_cast<int>(p.size()));
     switch (order) {
-      case DerivativeOrder::kValue: evaluate_values(t, x, u, p, out); break;
+      case DerivativeOrder::kValue:
+        if (std::max({x.size(), u.size(), p.size(), Eigen::Index(num_path_constraints())}) <=
+            kVecCapacity) {
+          evaluate_values(t, x, u, p, out);
+        } else {
+          // Beyond Vec<double>'s inline capacity: AD without derivatives.
+          evaluate_ad<AdDyn1>(t, x, u, p, vars, nullptr, out, /*values_only=*/true);
+        }
+        break;
       case DerivativeOrder::kFirst:
-        if (nv <= kSmallVariables)
-          evaluate_ad<AdFixed1<kSmallVariables>>(t, x, u, p, vars, nullptr, out);
-        else
-          evaluate_ad<Ad1>(t, x, u, p, vars, nullptr, out);
+        internal::with_ad_type<1>(nv, [&](auto s) {
+          evaluate_ad<decltype(s)>(t, x, u, p, vars, nullptr, out);
+        });
         break;
       case DerivativeOrder::kSecond:
-        // The control solve differentiates in one or two controls only;
-        // most phases have few enough variables for the padded fixed size.
-        if (nv == 1)
-          evaluate_ad<AdFixed2<1>>(t, x, u, p, vars, weights, out);
-        else if (nv == 2)
-          evaluate_ad<AdFixed2<2>>(t, x, u, p, vars, weights, out);
-        else if (nv <= kSmallVariables)
-          evaluate_ad<AdFixed2<kSmallVariables>>(t, x, u, p, vars, weights, out);
-        else
-          evaluate_ad<Ad2>(t, x, u, p, vars, weights, out);
+        // The control solve differentiates in one or two controls only.
+        internal::with_ad_type<2>(nv, [&](auto s) {
+          evaluate_ad<decltype(s)>(t, x, u, p, vars, weights, out);
+        });
         break;
     }
     out->finite = internal::all_finite(*out);
@@ -261,15 +294,20 @@ class PhaseAdapter final : public PhaseModel {
   void evaluate_ad(double t, const Eigen::Ref<const Eigen::VectorXd>& x,
                    const Eigen::Ref<const Eigen::VectorXd>& u,
                    const Eigen::Ref<const Eigen::VectorXd>& p, PhaseVariables vars,
-                   const PhaseWeights* weights, PhaseEvaluation* out) const {
+                   const PhaseWeights* weights, PhaseEvaluation* out,
+                   bool values_only = false) const {
     const int n = num_states(), m = num_controls(), np = static_cast<int>(p.size());
-    const bool all = vars == PhaseVariables::kAll;
-    const int nv = num_variables(vars, np);
-    Vec<S> xs(n), us(m), ps(np), f, g;
-    S ts, L;
+    const bool all = vars == PhaseVariables::kAll && !values_only;
+    const int nv = values_only ? 0 : num_variables(vars, np);
+    internal::AdScratch<S>& scratch = internal::AdScratch<S>::get();
+    Vec<S>&xs = scratch.a, &us = scratch.b, &ps = scratch.c, &f = scratch.d, &g = scratch.e;
+    S &ts = scratch.s0, &L = scratch.s1;
+    xs.resize(n);
+    us.resize(m);
+    ps.resize(np);
     int k = 0;
     for (int i = 0; i < n; ++i) internal::seed(xs(i), x(i), all ? k++ : -1, nv);
-    for (int i = 0; i < m; ++i) internal::seed(us(i), u(i), k++, nv);
+    for (int i = 0; i < m; ++i) internal::seed(us(i), u(i), values_only ? -1 : k++, nv);
     internal::seed(ts, t, all ? k++ : -1, nv);
     for (int i = 0; i < np; ++i) internal::seed(ps(i), p(i), all ? k++ : -1, nv);
     call(ts, xs, us, ps, f, L, g);
@@ -278,12 +316,22 @@ class PhaseAdapter final : public PhaseModel {
     internal::normalize(L, nv);
 
     const int ng = static_cast<int>(g.size());
+    if (values_only) {
+      out->f.resize(n);
+      out->g.resize(ng);
+      for (int i = 0; i < n; ++i) out->f(i) = internal::ad_value(f(i));
+      for (int i = 0; i < ng; ++i) out->g(i) = internal::ad_value(g(i));
+      out->L = internal::ad_value(L);
+      return;
+    }
     out->f.resize(n);
     out->df.resize(n, nv);
     out->dL.resize(nv);
     out->g.resize(ng);
     out->dg.resize(ng, nv);
-    Eigen::Matrix<double, 1, Eigen::Dynamic, Eigen::RowMajor, 1, kMaxPhaseVariables> row(nv);
+    // df, dg are column-major: gradients go through a row buffer.
+    thread_local Eigen::RowVectorXd row;
+    row.resize(nv);
     for (int i = 0; i < n; ++i) {
       out->f(i) = internal::ad_value(f(i));
       internal::ad_gradient(f(i), nv, row.data());
@@ -299,7 +347,7 @@ class PhaseAdapter final : public PhaseModel {
     if constexpr (internal::kSecondOrder<S>) {
       // Hessian of the weighted sum S = w_L L + w_fᵀ f + w_gᵀ g, formed in
       // Ad2 arithmetic so that only one Hessian is extracted.
-      S sum;
+      S& sum = scratch.s2;
       internal::seed(sum, 0.0, -1, nv);
       if (weights) {
         if (weights->running_cost != 0.0) sum += weights->running_cost * L;
