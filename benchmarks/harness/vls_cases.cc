@@ -1,33 +1,44 @@
-// VLS ascent, thesis configuration from a cold start, through the
-// vls_ascent driver's strategy (solve_ascent): collocation (the reference),
-// direct Ipopt, direct → indirect handoff, and multiple shooting per
-// thread count (started from the collocation solution, so its time and
-// counts include that serial solve).
-#include "ascent_solver.h"
+// VLS ascent, thesis configuration, through the one-call libopt::solve on
+// the problem's statement and its cold-start guess: collocation (the
+// reference; continuation along aero_scale if the cold start fails),
+// direct Ipopt, direct → indirect handoff, multiple shooting per thread
+// count (from the collocation solution: its time and counts include that
+// serial solve), and kAuto with no guess at all. Each row's time includes
+// libopt::verify (CVODES re-simulation).
 #include "cases.h"
+#include "libopt/problems/vls/ascent.h"
+#include "libopt/problems/vls/guess.h"
+#include "libopt/solve.h"
 
 namespace bench {
 
 namespace {
 
+using namespace libopt;
+
 constexpr const char* kProblem = "vls_thesis";
 const std::string kReference = std::string(kProblem) + "/collocation";
 
-Outcome ascent(const std::string& method, int threads) {
-  vls_ascent::SolveOptions o;
+Outcome ascent(SolveMethod method, int threads, bool cold_guess) {
+  const vls::Configuration c = vls::named_configuration("thesis");
+  const OcpProblem problem = vls::make_problem(c);
+  SolveOptions o;
   o.method = method;
-  o.threads = threads;
-  const vls_ascent::AscentResult r = vls_ascent::solve_ascent(libopt::vls::named_configuration("thesis"), o);
+  // The vls_ascent driver's settings: defect 1e-6 (every check met with a
+  // 10-20x margin), 8 shooting segments per phase.
+  o.collocation.residual_tolerance = 1e-6;
+  o.collocation.newton.max_iterations = 40;
+  o.shooting.threads = threads;
+  const Guess guess = vls::cold_start_guess(c, problem);
+  const SolveResult r = solve(problem, o, cold_guess ? &guess : nullptr);
   Outcome out;
-  out.converged = r.status == libopt::Status::kConverged;
+  out.converged = r.status == Status::kConverged;
   out.message = r.message;
-  out.iterations = r.iterations;
-  out.max_residual = r.verification.boundary_residual_max;
-  // Summed over every solve of the call (AscentResult::Evaluations); the
-  // Hessian count is Ipopt's, so it exists for the direct methods only.
-  out.function_evaluations = r.evaluations.rhs;
-  out.jacobian_evaluations = r.evaluations.jacobian;
-  if (method == "direct" || method == "direct+indirect") out.hessian_evaluations = r.evaluations.hessian;
+  out.iterations = r.iterations();
+  if (const VerificationCheck* e = r.verification.find("event_residual")) out.max_residual = e->value;
+  out.function_evaluations = r.function_evaluations();
+  out.jacobian_evaluations = r.jacobian_evaluations();
+  if (r.hessian_evaluations() > 0) out.hessian_evaluations = r.hessian_evaluations();
   if (!r.trajectory.phases.empty()) {
     const auto& p = r.trajectory.phases.back();
     out.objective = p.x(4, p.x.cols() - 1);  // final mass, kg
@@ -39,10 +50,15 @@ Outcome ascent(const std::string& method, int threads) {
 
 std::vector<Case> vls_cases(const std::vector<int>& threads) {
   std::vector<Case> cases;
-  for (const char* method : {"collocation", "direct", "direct+indirect"})
-    cases.push_back({kProblem, method, 1, kReference, [=]() { return ascent(method, 1); }});
+  cases.push_back({kProblem, "collocation", 1, kReference,
+                   []() { return ascent(SolveMethod::kCollocation, 1, true); }});
+  cases.push_back({kProblem, "direct", 1, kReference, []() { return ascent(SolveMethod::kDirect, 1, true); }});
+  cases.push_back({kProblem, "direct+indirect", 1, kReference,
+                   []() { return ascent(SolveMethod::kDirectThenCollocation, 1, true); }});
+  cases.push_back({kProblem, "solve_auto_no_guess", 1, kReference,
+                   []() { return ascent(SolveMethod::kAuto, 1, false); }});
   for (int t : threads)
-    cases.push_back({kProblem, "shooting", t, kReference, [=]() { return ascent("shooting", t); }});
+    cases.push_back({kProblem, "shooting", t, kReference, [=]() { return ascent(SolveMethod::kShooting, t, true); }});
   return cases;
 }
 

@@ -2,7 +2,8 @@
 # build is installed once to a scratch prefix (fixture consumer_install),
 # then each consumer project is configured, built and run against it.
 #  - consumer_package:   project/, find_package(libopt) with every component,
-#                        solves the orbit transfer by collocation.
+#                        solves the orbit transfer by collocation, and a
+#                        problem of its own with libopt::solve and no guess.
 #  - consumer_core_only: project_core/, find_package(libopt COMPONENTS core
 #                        orbit_raising) with every dependency but Eigen made
 #                        unfindable (CMAKE_DISABLE_FIND_PACKAGE_<X>): a
@@ -19,7 +20,7 @@ add_test(NAME consumer_install
     -P ${CMAKE_CURRENT_SOURCE_DIR}/run_consumer.cmake)
 set_tests_properties(consumer_install PROPERTIES TIMEOUT 300 FIXTURES_SETUP libopt_installed)
 
-if(TARGET libopt::collocation)
+if(TARGET libopt::collocation AND TARGET libopt::solve)
   add_test(NAME consumer_package
     COMMAND ${CMAKE_COMMAND} ${consumer_common} -DMODE=build
       -DPROJECT_DIR=${CMAKE_CURRENT_SOURCE_DIR}/project

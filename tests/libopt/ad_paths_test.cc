@@ -1,5 +1,6 @@
 // The phase adapter evaluates derivatives in the smallest of the fixed-size
-// AD types (1, 2, 8, 16, 24 slots) that holds the variables, and in the
+// AD types compiled for the phase (1, 2, 8 slots, and 16 or 24 where the
+// phase declares kMaxAdVariables) that holds the variables, and in the
 // dynamically sized types above; values of phases beyond Vec<double>'s
 // inline capacity go through the dynamic type too. Every path must give the
 // same derivatives (against finite differences, against each other in the
@@ -36,16 +37,24 @@ struct CoupledChain {
   }
 };
 
-}  // namespace
+// The same chain with a larger fixed-size class compiled for it.
+template <int Large>
+struct DeclaredChain : CoupledChain {
+  static constexpr int kMaxAdVariables = Large;
+};
 
-TEST_CASE("phase derivatives agree on every AD path (each fixed size and the dynamic fallback)") {
+template <class Chain>
+void check_every_path() {
   for (int m : {1, 2}) {
-    // n + m + 1 variables: 8-, 16-, 24-slot classes, both sides of each
-    // switch, and the dynamic fallback (26+), up to beyond Vec<double>'s
+    // n + m + 1 variables: the 8-slot and the declared class, both sides
+    // of each switch, and the dynamic fallback, up to beyond Vec<double>'s
     // inline capacity (33 states: values through the fallback too).
     for (int n : {1, 4, 7, 9, 12, 13, 14, 20, 21, 22, 30, 33}) {
       CAPTURE(n, m);
-      const auto phase = make_phase(CoupledChain{n, m});
+      Chain chain;
+      chain.n = n;
+      chain.m = m;
+      const auto phase = make_phase(chain);
       Eigen::VectorXd x(n), u(m), none(0);
       for (int i = 0; i < n; ++i) x(i) = 0.3 + 0.1 * i;
       for (int i = 0; i < m; ++i) u(i) = -0.4 + 0.25 * i;
@@ -70,10 +79,19 @@ TEST_CASE("phase derivatives agree on every AD path (each fixed size and the dyn
   }
 }
 
+}  // namespace
+
+TEST_CASE("phase derivatives agree on every AD path (each fixed size and the dynamic fallback)") {
+  SECTION("8-slot class and the dynamic fallback") { check_every_path<CoupledChain>(); }
+  SECTION("a declared 16-slot class") { check_every_path<DeclaredChain<16>>(); }
+  SECTION("a declared 24-slot class") { check_every_path<DeclaredChain<24>>(); }
+}
+
 // Derivatives of one function must not depend on the AD type: the same
 // chain evaluated with a parameter that widens the variable count (into
 // the next size class) gives the same blocks for x, u and t.
 struct ChainWithParameters {
+  static constexpr int kMaxAdVariables = 24;
   CoupledChain chain;
   int num_states() const { return chain.n; }
   int num_controls() const { return chain.m; }
@@ -89,8 +107,8 @@ struct ChainWithParameters {
 };
 
 TEST_CASE("the AD size classes give identical blocks for the same function") {
-  // 6 (8-slot) → 14 with 8 parameters (16-slot); 14 → 22 (24-slot);
-  // 22 → 30 (dynamic).
+  // Declared 24: 6 (8-slot) → 14 with 8 parameters (24-slot); 14 → 22
+  // (24-slot); 22 → 30 (dynamic).
   for (int n : {4, 12, 20}) {
     CAPTURE(n);
     const auto phase = make_phase(ChainWithParameters{CoupledChain{n, 1}});

@@ -29,8 +29,6 @@ using AdDyn1 = Eigen::AutoDiffScalar<AdDynDerivatives>;
 using AdDyn2Derivatives = Eigen::Matrix<AdDyn1, Eigen::Dynamic, 1>;
 using AdDyn2 = Eigen::AutoDiffScalar<AdDyn2Derivatives>;
 
-// The largest fixed derivative size; more variables use AdDyn1/AdDyn2.
-inline constexpr int kMaxFixedAdVariables = 24;
 
 // Inline capacity of Vec<double>: problem functions evaluated in double
 // never allocate for vectors up to this size. Larger phases or events are

@@ -18,6 +18,10 @@
 //       const Eigen::VectorXd& lambda, const Eigen::VectorXd& p,
 //       Eigen::VectorXd& u) const;   // closed-form hook for the indirect
 //                                    // path's control solve (a start point)
+//   static constexpr int kMaxAdVariables = 16;  // states + controls + 1 +
+//       parameters of the largest use: compiles a fixed-size AD class of
+//       that size (fast); without it phases above 8 variables use the
+//       dynamically sized AD types (any size, slower). See with_ad_type.
 
 #include <algorithm>
 #include <memory>
@@ -163,24 +167,58 @@ void normalize(AdFixed1<N>&, int) {}
 template <int N>
 void normalize(AdFixed2<N>&, int) {}
 
+// The largest fixed-size AD class compiled for a user type: 8 variables
+// unless the type declares `static constexpr int kMaxAdVariables = N;`
+// (e.g. 16 or 24 for a 3-D phase). Every class is a full instantiation of
+// the user's functions with nested AD types, so only the ones a statement
+// can use are compiled: a phase of up to 8 variables costs the 1, 2 and 8
+// classes; a declared N adds one class of N; above the largest compiled
+// class the dynamically sized type serves any size (no cap, slower).
+template <class P, class = void>
+struct DeclaredAdVariables : std::integral_constant<int, 8> {};
+template <class P>
+struct DeclaredAdVariables<P, std::void_t<decltype(P::kMaxAdVariables)>>
+    : std::integral_constant<int, P::kMaxAdVariables> {};
+
 // Calls `f` with a value of the smallest AD type of order `order` (1 or 2)
-// that holds `nv` variables: fixed sizes 1, 2 (second order), 8, 16, 24,
-// else the dynamically sized type. `f` receives a default-constructed
-// scalar only for its type.
-template <int Order, class F>
+// that holds `nv` variables: fixed sizes 1, 2 (second order), 8 and
+// `Large` (when above 8), else the dynamically sized type. `f` receives a
+// default-constructed scalar only for its type.
+template <int Order, int Large = 8, class F>
 void with_ad_type(int nv, F&& f) {
+  static_assert(Large >= 8, "kMaxAdVariables below 8: the 8-variable class is always compiled");
   if constexpr (Order == 1) {
-    if (nv <= 8) f(AdFixed1<8>());
-    else if (nv <= 16) f(AdFixed1<16>());
-    else if (nv <= kMaxFixedAdVariables) f(AdFixed1<kMaxFixedAdVariables>());
-    else f(AdDyn1());
+    if (nv <= 8) {
+      f(AdFixed1<8>());
+      return;
+    }
+    if constexpr (Large > 8) {
+      if (nv <= Large) {
+        f(AdFixed1<Large>());
+        return;
+      }
+    }
+    f(AdDyn1());
   } else {
-    if (nv == 1) f(AdFixed2<1>());
-    else if (nv == 2) f(AdFixed2<2>());
-    else if (nv <= 8) f(AdFixed2<8>());
-    else if (nv <= 16) f(AdFixed2<16>());
-    else if (nv <= kMaxFixedAdVariables) f(AdFixed2<kMaxFixedAdVariables>());
-    else f(AdDyn2());
+    if (nv == 1) {
+      f(AdFixed2<1>());
+      return;
+    }
+    if (nv == 2) {
+      f(AdFixed2<2>());
+      return;
+    }
+    if (nv <= 8) {
+      f(AdFixed2<8>());
+      return;
+    }
+    if constexpr (Large > 8) {
+      if (nv <= Large) {
+        f(AdFixed2<Large>());
+        return;
+      }
+    }
+    f(AdDyn2());
   }
 }
 
@@ -246,13 +284,13 @@ class PhaseAdapter final : public PhaseModel {
         }
         break;
       case DerivativeOrder::kFirst:
-        internal::with_ad_type<1>(nv, [&](auto s) {
+        internal::with_ad_type<1, internal::DeclaredAdVariables<UserPhase>::value>(nv, [&](auto s) {
           evaluate_ad<decltype(s)>(t, x, u, p, vars, nullptr, out);
         });
         break;
       case DerivativeOrder::kSecond:
         // The control solve differentiates in one or two controls only.
-        internal::with_ad_type<2>(nv, [&](auto s) {
+        internal::with_ad_type<2, internal::DeclaredAdVariables<UserPhase>::value>(nv, [&](auto s) {
           evaluate_ad<decltype(s)>(t, x, u, p, vars, weights, out);
         });
         break;

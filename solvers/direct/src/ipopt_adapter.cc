@@ -265,6 +265,22 @@ IpoptRun run_ipopt(const Transcription& nlp, const Eigen::VectorXd& start,
     opt->SetNumericValue("warm_start_mult_bound_push", 1e-9);
     opt->SetNumericValue("mu_init", 1e-7);
   }
+  // The caller's Ipopt options by name, last: they override the above.
+  // Ipopt refuses unknown names and out-of-range values (false), which is
+  // reported as invalid input naming the option.
+  std::string refused;
+  for (const auto& [name, value] : options.ipopt_string_options)
+    if (!opt->SetStringValue(name, value)) refused = name + " = \"" + value + "\"";
+  for (const auto& [name, value] : options.ipopt_numeric_options)
+    if (!opt->SetNumericValue(name, value)) refused = name + " = " + std::to_string(value);
+  for (const auto& [name, value] : options.ipopt_integer_options)
+    if (!opt->SetIntegerValue(name, value)) refused = name + " = " + std::to_string(value);
+  if (!refused.empty()) {
+    run.status = Status::kInvalidInput;
+    run.ipopt_status = "invalid_option";
+    run.message = "Ipopt refused the option " + refused + " (unknown name, wrong type or out of range)";
+    return run;
+  }
   std::istringstream no_options_file;
   Ipopt::ApplicationReturnStatus status = app->Initialize(no_options_file);
   if (status != Ipopt::Solve_Succeeded) {

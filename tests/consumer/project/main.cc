@@ -1,12 +1,76 @@
-// A user's program: links the installed libopt package, states nothing new
-// but solves the shipped orbit-transfer problem with the collocation
-// back-end through the public API.
+// A user's program: links the installed libopt package. It solves the
+// shipped orbit transfer by collocation through the back-end API, then
+// states a problem of its own — a flat-Earth launch in Cartesian
+// coordinates, unbounded states, the thrust angle as the control — and
+// solves it with one call and no guess (libopt::solve), checked against
+// the direct method alone.
 #include <libopt/indirect.h>
 #include <libopt/problems/orbit_raising.h>
+#include <libopt/solve.h>
 #include <libopt/solvers/collocation.h>
 
 #include <cmath>
 #include <iostream>
+
+namespace {
+
+// x'' = a cos θ, y'' = a sin θ − g (constant thrust acceleration a):
+// from rest at the origin to altitude h with horizontal speed V and no
+// vertical speed, in least time. The optimum follows the linear tangent law.
+struct FlatEarthLaunch {
+  double a = 3.0, g = 1.0;
+  int num_states() const { return 4; }
+  int num_controls() const { return 1; }
+  template <class T>
+  void dynamics(const T&, const libopt::Vec<T>& x, const libopt::Vec<T>& u, const libopt::Vec<T>&,
+                libopt::Vec<T>& dx) const {
+    using std::cos;
+    using std::sin;
+    dx(0) = x(2);
+    dx(1) = x(3);
+    dx(2) = a * cos(u(0));
+    dx(3) = a * sin(u(0)) - g;
+  }
+  template <class T>
+  T running_cost(const T& t, const libopt::Vec<T>&, const libopt::Vec<T>&, const libopt::Vec<T>&) const {
+    return 0.0 * t + 1.0;
+  }
+};
+
+struct AtRest {
+  int num_constraints() const { return 4; }
+  template <class T>
+  void constraints(const T&, const libopt::Vec<T>&, const libopt::Vec<T>& x, const libopt::Vec<T>&,
+                   libopt::Vec<T>& psi) const {
+    for (int i = 0; i < 4; ++i) psi(i) = x(i);
+  }
+};
+
+struct Orbit {
+  double h = 0.2, V = 1.0;
+  int num_constraints() const { return 3; }
+  template <class T>
+  void constraints(const T&, const libopt::Vec<T>& x, const libopt::Vec<T>&, const libopt::Vec<T>&,
+                   libopt::Vec<T>& psi) const {
+    psi(0) = x(1) - h;
+    psi(1) = x(2) - V;
+    psi(2) = x(3);
+  }
+};
+
+libopt::OcpProblem flat_earth_launch() {
+  libopt::OcpProblem p;
+  libopt::PhaseOptions o;
+  o.state_names = {"x", "y", "vx", "vy"};
+  o.control_names = {"theta"};
+  o.angle_controls = {true};
+  p.add_phase(libopt::make_phase(FlatEarthLaunch{}), o);
+  p.set_event(0, libopt::make_event(AtRest{}), libopt::EventTime::fixed(0.0));
+  p.set_event(1, libopt::make_event(Orbit{}), libopt::EventTime::free_time(1.0, 0.01, 10.0));
+  return p;
+}
+
+}  // namespace
 
 int main() {
   libopt::IndirectMpbvp bvp(libopt::orbit_raising::make_problem());
@@ -19,5 +83,17 @@ int main() {
   const auto& y = r.solution.phases[0].y;
   const double r_final = y(0, y.cols() - 1);
   std::cout << "libopt consumer: " << libopt::to_string(r.summary.status) << ", r(t_f) = " << r_final << "\n";
-  return r.summary.status == libopt::Status::kConverged && std::abs(r_final - 1.5252777) < 1e-5 ? 0 : 1;
+  const bool orbit_ok = r.summary.status == libopt::Status::kConverged && std::abs(r_final - 1.5252777) < 1e-5;
+
+  const libopt::OcpProblem launch = flat_earth_launch();
+  const libopt::SolveResult one_call = libopt::solve(launch);
+  libopt::SolveOptions direct_only;
+  direct_only.method = libopt::SolveMethod::kDirect;
+  const libopt::SolveResult direct = libopt::solve(launch, direct_only);
+  std::cout << "flat-Earth launch: " << one_call.brief_report() << "\n  direct alone: " << direct.brief_report()
+            << "\n";
+  if (!one_call.verified) std::cout << one_call.full_report();
+  const bool launch_ok = one_call.verified && direct.verified &&
+                         std::abs(one_call.objective - direct.objective) < 1e-6 * one_call.objective;
+  return orbit_ok && launch_ok ? 0 : 1;
 }

@@ -167,3 +167,22 @@ TEST_CASE("direct: a state guess is used, and Ipopt's output goes to the log cal
   REQUIRE(quiet.status == Status::kConverged);
   for (const std::string& l : lines) CHECK(l.rfind("direct:", 0) == 0);  // only our own lines
 }
+
+TEST_CASE("direct: Ipopt options pass through by name; a refused one is invalid input") {
+  DirectOptions options;
+  options.mesh_refinement = false;
+  SECTION("accepted: a tighter tolerance than the adapter's") {
+    options.ipopt_numeric_options["tol"] = 1e-10;
+    options.ipopt_integer_options["max_iter"] = 2;  // overrides max_iterations
+    const DirectResult r = solve_direct(orbit_raising::make_problem(), nullptr, options);
+    CHECK(r.status == Status::kMaxIterations);
+    CHECK(r.summary.iterations == 2);
+  }
+  SECTION("refused: an unknown name") {
+    options.ipopt_string_options["no_such_option"] = "yes";
+    const DirectResult r = solve_direct(orbit_raising::make_problem(), nullptr, options);
+    CHECK(r.status == Status::kInvalidInput);
+    CHECK(r.summary.message ==
+          "Ipopt refused the option no_such_option = \"yes\" (unknown name, wrong type or out of range)");
+  }
+}

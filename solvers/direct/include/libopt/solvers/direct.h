@@ -30,6 +30,7 @@
 //
 // Ipopt's output goes through a journal to `log` only (never to stdout).
 
+#include <map>
 #include <string>
 #include <vector>
 
@@ -61,6 +62,17 @@ struct DirectOptions {
   int max_nodes = 5000;           // all phases together
   int print_level = 0;            // Ipopt print_level (0..12), sent to `log`
   LogCallback log;
+  // Ipopt options by name (https://coin-or.github.io/Ipopt/OPTIONS.html),
+  // applied after the ones this adapter sets, which are: tol and
+  // constr_viol_tol = `tolerance`, max_iter = `max_iterations`,
+  // hessian_approximation (exact | limited-memory), mu_strategy = adaptive,
+  // mumps_mem_percent = 100, min_refinement_steps = 0, print_level = 0 and
+  // sb = yes (output goes to `log`); after a mesh refinement
+  // warm_start_init_point = yes with the warm_start_*_push/frac = 1e-9 and
+  // mu_init = 1e-7. A name or value Ipopt refuses gives kInvalidInput.
+  std::map<std::string, std::string> ipopt_string_options;
+  std::map<std::string, double> ipopt_numeric_options;
+  std::map<std::string, int> ipopt_integer_options;
   // Checks the options; on failure returns false and says why.
   bool validate(std::string* why) const;
 };

@@ -106,6 +106,9 @@ void local_frame(const T& rx, const T& ry, const T& rz, T up[3], T east[3], T no
 }  // namespace internal
 
 struct AscentPhase3d {
+  // 7 states + 2 controls + time (+ parameters): a 16-slot AD class is
+  // compiled for it (libopt/phase.h).
+  static constexpr int kMaxAdVariables = 16;
   Environment env;
   double thrust = 0.0, mass_flow = 0.0;
   int aero_set = 0;
