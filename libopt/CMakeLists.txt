@@ -11,6 +11,7 @@ add_library(libopt_core
   src/derivative_check.cc
   src/relaxation.cc
   src/guess.cc
+  src/arc_structure.cc
 )
 add_library(libopt::core ALIAS libopt_core)
 set_target_properties(libopt_core PROPERTIES EXPORT_NAME core OUTPUT_NAME libopt_core)

@@ -31,8 +31,12 @@ struct NewtonResult {
   bool converged = false;
   SmallVec u;
   double H = kInf;
+  SmallVec g;  // H̃_u at u
   SmallMat Huu;
   std::array<bool, kMaxPhaseVariables> at_bound{};
+  // Flat controls held fixed: H̃ independent of them, or a flat minimum.
+  std::array<bool, kMaxPhaseVariables> held{};
+  int independent = -1;  // first control H̃ does not depend on
   int iterations = 0;
   double min_eig = 0.0;
   bool not_finite = false;  // H could not be evaluated at the start point
@@ -87,6 +91,33 @@ double min_eigenvalue(const SmallMat& h) {
   return Eigen::SelfAdjointEigenSolver<SmallMat>(h, Eigen::EigenvaluesOnly).eigenvalues().minCoeff();
 }
 
+// Tolerance of H̃ comparisons (the same as the line search's decrease test).
+double h_tolerance(double H) { return 1e-14 * (1.0 + std::abs(H)); }
+
+// The point among `candidates` of control i (others at u) with the lowest
+// H̃, if it is below H by more than the comparison tolerance. `all_equal`
+// tells whether every candidate had H̃ equal to H (within the tolerance).
+bool lowest_candidate(HamiltonianInU& ham, const SmallVec& u, double H, int i,
+                      const std::array<double, 2>& candidates, int count, double* best_value,
+                      bool* all_equal) {
+  SmallVec v = u;
+  double best_H = H - h_tolerance(H);
+  bool found = false;
+  *all_equal = true;
+  for (int c = 0; c < count; ++c) {
+    v(i) = candidates[c];
+    double Hc;
+    const bool finite = ham.value(v, &Hc);
+    if (!finite || std::abs(Hc - H) > h_tolerance(H)) *all_equal = false;
+    if (finite && Hc < best_H) {
+      best_H = Hc;
+      *best_value = candidates[c];
+      found = true;
+    }
+  }
+  return found;
+}
+
 NewtonResult projected_newton(HamiltonianInU& ham, const Box& box, SmallVec u,
                               const ControlSolveOptions& options) {
   const int m = static_cast<int>(u.size());
@@ -103,15 +134,40 @@ NewtonResult projected_newton(HamiltonianInU& ham, const Box& box, SmallVec u,
   std::array<int, kMaxPhaseVariables> free{};
   for (int it = 0; it < options.max_iterations; ++it) {
     r.iterations = it + 1;
-    // Active set: at a bound with the gradient pushing outwards.
+    // Active set: at a bound with the gradient pushing outwards. Flat
+    // controls (H̃_u = 0 and a zero row of H̃_uu) cannot be decided by
+    // derivatives: H̃ is compared at their bounds instead. The test is two
+    // comparisons per control, so regular controls keep the plain path.
     int nf = 0;
-    for (int i = 0; i < m; ++i) {
-      const bool active = (u(i) <= box.lo(i) && g(i) > 0) || (u(i) >= box.hi(i) && g(i) < 0);
-      if (!active) free[nf++] = i;
-    }
+    bool moved = false;  // a control sent to a bound (or probe) this iteration
     SmallVec d = SmallVec::Zero(m);
-    bool newton_step = true;
-    if (nf > 0) {
+    for (int i = 0; i < m; ++i) {
+      if (r.held[i]) continue;
+      const bool active = (u(i) <= box.lo(i) && g(i) > 0) || (u(i) >= box.hi(i) && g(i) < 0);
+      if (active) continue;
+      if (std::abs(g(i)) <= options.flat_tolerance &&
+          h.row(i).cwiseAbs().maxCoeff() <= options.flat_tolerance) {
+        const double reach = std::max(1.0, std::abs(u(i)));
+        const std::array<double, 2> probes{
+            std::isfinite(box.lo(i)) ? box.lo(i) : u(i) - reach,
+            std::isfinite(box.hi(i)) ? box.hi(i) : u(i) + reach};
+        double to = u(i);
+        bool all_equal = true;
+        if (lowest_candidate(ham, u, H, i, probes, 2, &to, &all_equal)) {
+          d(i) = to - u(i);
+          moved = true;
+        } else {
+          // Nothing lower nearby: a flat minimum (its zero curvature is
+          // judged below) or, when H̃ is the same everywhere, independence.
+          r.held[i] = true;
+          if (all_equal && r.independent < 0) r.independent = i;
+        }
+        continue;
+      }
+      free[nf++] = i;
+    }
+    bool newton_step = !moved;
+    if (nf > 0 && !moved) {
       SmallMat hf(nf, nf);
       SmallVec gf(nf);
       for (int a = 0; a < nf; ++a) {
@@ -119,16 +175,36 @@ NewtonResult projected_newton(HamiltonianInU& ham, const Box& box, SmallVec u,
         for (int b = 0; b < nf; ++b) hf(a, b) = h(free[a], free[b]);
       }
       Eigen::LLT<SmallMat> llt(hf);
-      SmallVec df;
       if (llt.info() == Eigen::Success) {
-        df = -llt.solve(gf);
+        const SmallVec df = -llt.solve(gf);
+        for (int a = 0; a < nf; ++a) d(free[a]) = df(a);
       } else {
-        // Not convex here: a scaled gradient step towards lower H.
         newton_step = false;
-        const double s = std::max(1.0, hf.cwiseAbs().maxCoeff());
-        df = -gf / s;
+        // Not convex here. Along a control with H̃_ii ≤ 0 (affine: a bang
+        // control; or concave) the minimum over its interval is at an end:
+        // go to the bound with the lower H̃, e.g. the one the sign of the
+        // switching function H̃_u picks when H̃ is affine.
+        for (int a = 0; a < nf; ++a) {
+          const int i = free[a];
+          if (!(h(i, i) <= 0.0)) continue;
+          std::array<double, 2> ends{};
+          int count = 0;
+          if (std::isfinite(box.lo(i))) ends[count++] = box.lo(i);
+          if (std::isfinite(box.hi(i))) ends[count++] = box.hi(i);
+          double to = u(i);
+          bool all_equal;
+          if (count > 0 && lowest_candidate(ham, u, H, i, ends, count, &to, &all_equal)) {
+            d(i) = to - u(i);
+            moved = true;
+          }
+        }
+        if (!moved) {
+          // No bound to go to (e.g. an angle near a maximum): a scaled
+          // gradient step towards lower H.
+          const double s = std::max(1.0, hf.cwiseAbs().maxCoeff());
+          for (int a = 0; a < nf; ++a) d(free[a]) = -gf(a) / s;
+        }
       }
-      for (int a = 0; a < nf; ++a) d(free[a]) = df(a);
     }
     // A Newton step negligible relative to u itself: take it without
     // evaluating H there (the derivatives at u serve). The test is relative
@@ -148,8 +224,7 @@ NewtonResult projected_newton(HamiltonianInU& ham, const Box& box, SmallVec u,
     bool accepted = false;
     for (int ls = 0; ls < 40; ++ls, alpha *= 0.5) {
       for (int i = 0; i < m; ++i) u_new(i) = box.clamp(i, u(i) + alpha * d(i));
-      if (ham.eval(u_new, &H_new, &g_new, &h_new) &&
-          H_new <= H + 1e-14 * (1.0 + std::abs(H))) {
+      if (ham.eval(u_new, &H_new, &g_new, &h_new) && H_new <= H + h_tolerance(H)) {
         accepted = true;
         break;
       }
@@ -171,9 +246,11 @@ NewtonResult projected_newton(HamiltonianInU& ham, const Box& box, SmallVec u,
       break;
     }
   }
-  // Final classification and curvature on the free controls.
+  // Final classification and curvature on the free controls (held flat
+  // ones included: a zero curvature is no proof of a minimum).
   r.u = u;
   r.H = H;
+  r.g = g;
   r.Huu = h;
   int nf = 0;
   for (int i = 0; i < m; ++i) {
@@ -192,15 +269,29 @@ NewtonResult projected_newton(HamiltonianInU& ham, const Box& box, SmallVec u,
 
 }  // namespace
 
+std::string to_string(ControlStatus status) {
+  switch (status) {
+    case ControlStatus::kSolved: return "solved";
+    case ControlStatus::kNotFinite: return "not_finite";
+    case ControlStatus::kNotConverged: return "not_converged";
+    case ControlStatus::kNotMinimum: return "not_minimum";
+    case ControlStatus::kIndependent: return "independent";
+    case ControlStatus::kUnbounded: return "unbounded";
+  }
+  return "unknown";
+}
+
 ControlSolution IndirectMpbvp::solve_control(int phase, double t, const Eigen::VectorXd& x,
                                              const Eigen::VectorXd& lambda) const {
   const ScaledPhase& sp = phases_[phase];
   const PhaseOptions& po = problem_.phase_options(phase);
+  const ControlSolveOptions& options = options_.control;
   const int m = sp.num_controls();
   ControlSolution out;
   out.u.resize(m);
   if (m == 0) {
     out.ok = true;
+    out.status = ControlStatus::kSolved;
     HamiltonianInU ham(sp, t, x, lambda);
     ham.value(out.u, &out.H);
     return out;
@@ -221,18 +312,21 @@ ControlSolution IndirectMpbvp::solve_control(int phase, double t, const Eigen::V
       u0(i) = (lo && hi) ? 0.5 * (box.lo(i) + box.hi(i)) : lo ? box.lo(i) : hi ? box.hi(i) : 0.0;
     }
   }
+  auto is_angle = [&](int i) {
+    return i < static_cast<int>(po.angle_controls.size()) && po.angle_controls[i];
+  };
   HamiltonianInU ham(sp, t, x, lambda);
-  NewtonResult best = projected_newton(ham, box, u0, options_.control);
-  const double curvature_floor = options_.control.min_curvature;
-  auto good = [&](const NewtonResult& r) { return r.converged && r.min_eig > curvature_floor; };
+  NewtonResult best = projected_newton(ham, box, u0, options);
+  const double curvature_floor = options.min_curvature;
+  auto good = [&](const NewtonResult& r) {
+    return r.converged && r.independent < 0 && r.min_eig > curvature_floor;
+  };
 
   if (!good(best)) {
     // Angle controls: sample the circle for the best start, per angle.
-    bool has_angle = false;
-    for (int i = 0; i < m && i < static_cast<int>(po.angle_controls.size()); ++i) {
-      if (!po.angle_controls[i]) continue;
-      has_angle = true;
-      const int K = std::max(4, options_.control.circle_samples);
+    for (int i = 0; i < m; ++i) {
+      if (!is_angle(i)) continue;
+      const int K = std::max(4, options.circle_samples);
       SmallVec u = best.u.size() ? best.u : SmallVec(u0);
       double best_h = kInf, best_angle = u(i);
       for (int s = 0; s < K; ++s) {
@@ -244,30 +338,57 @@ ControlSolution IndirectMpbvp::solve_control(int phase, double t, const Eigen::V
         }
       }
       u(i) = best_angle;
-      NewtonResult r = projected_newton(ham, box, u, options_.control);
+      NewtonResult r = projected_newton(ham, box, u, options);
       if (good(r) || (!good(best) && r.converged)) best = r;
     }
-    (void)has_angle;
   }
   out.u = best.u;
   out.H = best.H;
   out.Huu = best.Huu;
   out.at_bound.assign(best.at_bound.begin(), best.at_bound.begin() + m);
   out.iterations = best.iterations;
-  if (best.not_finite) {
-    out.error = "dynamics or running cost returned NaN/Inf (in the control solve)";
+  auto fail = [&](ControlStatus status, int control, std::string message) {
+    out.status = status;
+    out.control = control;
+    out.error = std::move(message);
     return out;
+  };
+  if (best.not_finite)
+    return fail(ControlStatus::kNotFinite, -1,
+                "dynamics or running cost returned NaN/Inf (in the control solve)");
+  if (best.independent >= 0) {
+    const int i = best.independent;
+    const bool bounded = std::isfinite(box.lo(i)) && std::isfinite(box.hi(i));
+    return fail(ControlStatus::kIndependent, i,
+                "the Hamiltonian does not depend on control '" + problem_.control_name(phase, i) +
+                    "' here (H_u = 0, H_uu = 0 and the same H " +
+                    (bounded ? "at both bounds" : "at u +/- max(1, |u|)") +
+                    "): the minimum principle leaves it undetermined (a singular arc, or zero "
+                    "costates: check the costate guess)");
   }
   if (!best.converged) {
-    out.error = "control solve did not converge (H_u = 0 not reached)";
-    return out;
+    // An unbounded control on which H̃ is affine has no minimum: say so
+    // rather than report a slow descent (angles are periodic, never affine).
+    for (int i = 0; i < m; ++i) {
+      if (is_angle(i) || best.at_bound[i] || best.held[i]) continue;
+      const bool descent_unbounded = (best.g(i) > 0 && !std::isfinite(box.lo(i))) ||
+                                     (best.g(i) < 0 && !std::isfinite(box.hi(i)));
+      if (descent_unbounded && best.Huu.row(i).cwiseAbs().maxCoeff() <= options.flat_tolerance)
+        return fail(ControlStatus::kUnbounded, i,
+                    "the Hamiltonian is affine in control '" + problem_.control_name(phase, i) +
+                        "' (H_u = " + std::to_string(best.g(i)) + ", H_uu = 0) and the control has no " +
+                        (best.g(i) > 0 ? "lower" : "upper") +
+                        " bound: H has no minimum (give the control bounds)");
+    }
+    return fail(ControlStatus::kNotConverged, -1,
+                "control solve did not converge (H_u = 0 not reached)");
   }
-  if (!(best.min_eig > curvature_floor)) {
-    out.error = "H_uu is not positive definite at the control solution (min eigenvalue " +
-                std::to_string(best.min_eig) + "): not a minimum of the Hamiltonian";
-    return out;
-  }
+  if (!(best.min_eig > curvature_floor))
+    return fail(ControlStatus::kNotMinimum, -1,
+                "H_uu is not positive definite at the control solution (min eigenvalue " +
+                    std::to_string(best.min_eig) + "): not a minimum of the Hamiltonian");
   out.ok = true;
+  out.status = ControlStatus::kSolved;
   return out;
 }
 

@@ -38,17 +38,44 @@ struct ControlSolveOptions {
   int circle_samples = 36;
   // Smallest eigenvalue of H_uu (free controls) accepted as a minimum.
   double min_curvature = 0.0;
+  // A control is flat at u when |H̃_u| and every entry of its row of H̃_uu
+  // are at most this (scaled Hamiltonian units: H̃ is a cost rate of order
+  // one in a well-scaled problem). H̃ is then compared at the control's
+  // bounds (u ± max(1, |u|) on an unbounded side): a lower value there
+  // moves the control to it; equal values everywhere mean H̃ does not
+  // depend on the control (ControlStatus::kIndependent).
+  double flat_tolerance = 1e-12;
 };
 
 struct IndirectOptions {
   ControlSolveOptions control;
 };
 
+// Outcome of the control solve at one point.
+enum class ControlStatus {
+  kSolved,        // u* minimises H̃ over the admissible box
+  kNotFinite,     // dynamics or running cost returned NaN/Inf
+  kNotConverged,  // H_u = 0 (or a bound) not reached within max_iterations
+  kNotMinimum,    // converged, but H_uu on the free controls is not positive definite
+  kIndependent,   // H̃ does not depend on a control here (H_u = H_uu = 0 and the
+                  // same value at its bounds): the minimum principle leaves it
+                  // undetermined (singular point or zero costates)
+  kUnbounded,     // H̃ is affine in a control without a bound in its descent
+                  // direction: H̃ has no minimum
+};
+// snake_case name ("solved", "not_finite", ...).
+std::string to_string(ControlStatus status);
+
 // H̃ minimised over the admissible controls at one point (scaled variables).
+// Controls on which H̃ is affine (bang controls) are found at the bound
+// chosen by the sign of the switching function H̃_u, exactly.
 struct ControlSolution {
-  bool ok = false;
-  std::string error;
-  Eigen::VectorXd u;
+  bool ok = false;             // status == kSolved
+  ControlStatus status = ControlStatus::kNotConverged;
+  int control = -1;            // the control kIndependent / kUnbounded refer to
+  std::string error;           // what went wrong, naming the control
+  Eigen::VectorXd u;           // also filled on failure (an independent control
+                               // keeps its start value)
   double H = 0.0;
   Eigen::MatrixXd Huu;         // at u
   std::vector<bool> at_bound;  // control i held at a bound
