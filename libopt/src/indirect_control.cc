@@ -1,7 +1,11 @@
 // The control solve of the indirect path: u* = argmin H̃(t, x, λ, u) over
 // the admissible box, by projected Newton from the user's closed-form
 // guess (or a neutral start), with a search over the circle for angle
-// controls when Newton fails or ends at a non-minimum.
+// controls when Newton fails or ends at a non-minimum. Where H̃ is not
+// convex along a control (affine: a bang control; or concave) the control
+// goes to the bound with the lower H̃ — for an affine H̃ the one the sign of
+// the switching function H̃_u picks — instead of taking gradient steps;
+// where H̃ does not depend on a control at all the solve says so.
 #include <array>
 #include <cmath>
 #include <limits>

@@ -13,6 +13,11 @@
 // with H̃(t_0⁻) = H̃(t_N⁺) = 0. The Jacobians are exact: second derivatives
 // come from AD and du*/d(x, λ, t) from the implicit-function theorem
 // (−H_uu⁻¹ H_u(x,λ,t) on free controls, zero on controls at a bound).
+// A control on which H̃ is affine (bang–bang) is at the bound the sign of
+// the switching function H̃_u picks; on a singular arc (H̃_u ≡ 0) the
+// pointwise minimum does not determine it and the control solve reports
+// ControlStatus::kIndependent (libopt/arc_structure.h classifies the arcs
+// of a solved trajectory).
 //
 // Parameters P = [free event times (scaled, in event order); ν̃_0; …; ν̃_N].
 
