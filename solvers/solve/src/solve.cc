@@ -10,6 +10,7 @@
 #include <stdexcept>
 
 #include "indirect_steps.h"
+#include "libopt/arc_structure.h"
 #include "libopt/indirect.h"
 
 namespace libopt {
@@ -194,6 +195,10 @@ struct Attempts {
   bool have = false;
   Status last_status = Status::kSolverFailure;
   std::string last_message;
+  // The control structure the direct solution shows (bang, singular,
+  // interior arcs; ringing), when it is more than one interior arc.
+  std::vector<Arc> arcs;
+  std::string structure;
   void note(Status s, const std::string& m) {
     last_status = s;
     last_message = m;
@@ -258,6 +263,18 @@ void run_strategy(const OcpProblem& stated, const Guess& guess, Attempts& a) {
   }
   if (!d || run.cancelled()) return;
   a.note(d->result.status, "direct: " + d->result.summary.message);
+  try {
+    const ArcStructure structure = detect_arc_structure(stated, d->trajectory);
+    a.arcs = structure.arcs();
+    bool plain = !structure.ringing;
+    for (const Arc& arc : a.arcs) plain = plain && arc.kind == ArcKind::kInterior;
+    if (!plain) {
+      a.structure = structure.description;
+      run.say("structure", structure.description);
+    }
+  } catch (const std::invalid_argument& e) {
+    run.say("structure", std::string("not detected: ") + e.what());
+  }
 #if LIBOPT_SOLVE_HAS_INDIRECT
   const bool handoff = method == SolveMethod::kAuto ||
                        method == SolveMethod::kDirectThenCollocation || method == SolveMethod::kDirectThenShooting;
@@ -331,6 +348,7 @@ SolveResult solve(const OcpProblem& problem, const SolveOptions& options, const 
 
   Attempts a{problem, run, &r, false, Status::kSolverFailure, {}};
   run_strategy(stated, guess, a);
+  r.arcs = a.arcs;
   if (run.cancelled()) return fail(Status::kUserAbort, "cancelled by the progress callback");
   if (!a.have)
     return fail(a.last_status, a.last_message.empty() ? "no back-end could solve the problem" : a.last_message);
@@ -341,6 +359,7 @@ SolveResult solve(const OcpProblem& problem, const SolveOptions& options, const 
   if (indirect_result && !unenforced.empty())
     r.message += "; not enforced by the indirect path (" + unenforced + "), " +
                  (r.verified ? "satisfied by the solution" : "see the verification");
+  if (!a.structure.empty()) r.message += "; control structure of the direct solution: " + a.structure;
   finish(problem, &r, start);
   return r;
 }
