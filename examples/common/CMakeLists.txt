@@ -1,7 +1,10 @@
 # Driver support shared by every command-line program (not installed).
 add_library(libopt_driver STATIC
   src/config.cc
+  src/config_guard.cc
   src/output.cc
+  src/output_directory.cc
+  src/signal_cleanup.cc
   src/plot.cc
   src/cli.cc
 )

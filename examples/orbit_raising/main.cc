@@ -66,6 +66,8 @@ int main(int argc, char** argv) {
   return driver::run_driver(app, argc, argv, [&]() -> int {
     driver::Config config = driver::load_config(common);
     const Settings settings = read_settings(config);
+    // Before solving: an unusable or busy --output is a usage error found now.
+    driver::OutputDirectory output(common.output);
 
     const auto start = std::chrono::steady_clock::now();
     IndirectMpbvp bvp(orbit_raising::make_problem(settings.problem));
@@ -140,13 +142,11 @@ int main(int argc, char** argv) {
                    phi * 180.0 / M_PI, phase.lambda(0, j), phase.lambda(1, j),
                    phase.lambda(2, j), phase.lambda(3, j), phase.H(j)});
     }
-    driver::OutputFiles files(common.output);
+    driver::OutputFiles files(output);
     files.add_json("summary.json", summary);
     files.add_csv("trajectory.csv", csv);
-    files.commit();
     if (!common.no_plots) {
-      const std::string why = driver::render_plots(
-          common.output,
+      const std::string why = files.draw(
           {{"trajectory.png", "Bryson & Ho orbit transfer (" + method + ")", 2,
             {{"trajectory.csv", "t", {"r"}, "radius", "t", "r"},
              {"trajectory.csv", "t", {"u", "v"}, "velocities", "t", ""},
@@ -154,6 +154,7 @@ int main(int argc, char** argv) {
              {"trajectory.csv", "t", {"lambda_r", "lambda_u", "lambda_v"}, "costates", "t", ""}}}});
       if (!why.empty()) driver::say(common, "plots: " + why);
     }
+    files.commit();
     return solved ? driver::kExitSolved : driver::kExitFailed;
   });
 }

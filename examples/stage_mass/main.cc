@@ -14,6 +14,8 @@ int main(int argc, char** argv) {
   return driver::run_driver(app, argc, argv, [&]() {
     driver::Config config = driver::load_config(common);
     const stage_mass_driver::Settings settings = stage_mass_driver::read_settings(config);
+    // Before solving: an unusable or busy --output is a usage error found now.
+    driver::OutputDirectory output(common.output);
 
     const auto start = std::chrono::steady_clock::now();
     stage_mass_driver::RunResults results;
@@ -24,27 +26,21 @@ int main(int argc, char** argv) {
     results.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 
     for (const std::string& line : stage_mass_driver::report_lines(results)) driver::say(common, line);
-    driver::OutputFiles files(common.output);
+    driver::OutputFiles files(output);
     nlohmann::json summary = stage_mass_driver::summary_json(results);
     const auto figures = stage_mass_driver::add_sweep_tables(results, files);
     if (common.no_plots) {
       summary["plots"] = "disabled (--no-plots)";
+    } else if (figures.empty()) {
+      summary["plots"] = "none (no sweep to plot)";
     } else {
-      summary["plots"] = "see lambda_T_sweep.png";
+      // Best effort, drawn from the staged tables; the summary says why if not drawn.
+      const std::string why = files.draw(figures);
+      summary["plots"] = why.empty() ? "see lambda_T_sweep.png" : "not drawn: " + why;
+      if (!why.empty()) driver::say(common, "plots not drawn: " + why);
     }
     files.add_json("summary.json", summary);
     files.commit();
-    if (!common.no_plots && !figures.empty()) {
-      // Best effort after the results are safe on disk; the summary says why if not drawn.
-      const std::string why = driver::render_plots(common.output, figures);
-      if (!why.empty()) {
-        summary["plots"] = "not drawn: " + why;
-        driver::OutputFiles again(common.output);
-        again.add_json("summary.json", summary);
-        again.commit();
-        driver::say(common, "plots not drawn: " + why);
-      }
-    }
     driver::say(common, "results in " + common.output + "/summary.json");
     return stage_mass_driver::exit_code(results);
   });

@@ -24,21 +24,22 @@ int main(int argc, char** argv) {
     driver::Config file = driver::load_config(common);
     vls_ascent::Settings settings = vls_ascent::read_settings(file, config_name, method, threads);
     settings.solve.progress = [&](const std::string& line) { driver::say(common, line); };
+    // Before solving: an unusable or busy --output is a usage error found now.
+    driver::OutputDirectory output(common.output);
     driver::say(common, "vls_ascent: configuration '" + settings.config_name + "', method " +
                             settings.solve.method);
     const vls_ascent::AscentResult result = vls_ascent::solve_ascent(settings.config, settings.solve);
 
-    driver::OutputFiles files(common.output);
+    driver::OutputFiles files(output);
     files.add_json("summary.json",
                    vls_ascent::summary_json(settings.config_name, settings.solve.method, result));
     const bool has_trajectory = !result.trajectory.phases.empty();
     if (has_trajectory) files.add_csv("trajectory.csv", vls_ascent::trajectory_csv(result));
-    files.commit();
     if (has_trajectory && !common.no_plots) {
-      const std::string why =
-          driver::render_plots(common.output, vls_ascent::figures("VLS " + settings.config_name));
+      const std::string why = files.draw(vls_ascent::figures("VLS " + settings.config_name));
       if (!why.empty()) driver::say(common, "plots: " + why);
     }
+    files.commit();
     driver::say(common, vls_ascent::final_report(result));
     driver::say(common, "results in " + common.output);
     if (result.status == libopt::Status::kConverged) return driver::kExitSolved;

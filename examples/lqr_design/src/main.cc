@@ -53,12 +53,14 @@ int main(int argc, char** argv) {
     // Every check before any work, so a bad value never leaves a partial output.
     if (run_rendezvous) lqr_design::validate(settings.rendezvous);
     if (run_vlm) lqr_design::validate(settings.vlm);
+    // Before solving: an unusable or busy --output is a usage error found now.
+    driver::OutputDirectory output(common.output);
 
     const auto start = std::chrono::steady_clock::now();
     nlohmann::json summary;
     nlohmann::json cases = nlohmann::json::array();
     libopt::Status status = libopt::Status::kConverged;
-    driver::OutputFiles files(common.output);
+    driver::OutputFiles files(output);
     std::vector<driver::PlotFigure> figures;
     // Overall status: a failure (exit 1) outranks "no solution" (exit 3).
     auto merge = [&status](libopt::Status s) {
@@ -92,11 +94,11 @@ int main(int argc, char** argv) {
     summary["wall_time_s"] =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     files.add_json("summary.json", summary);
-    files.commit();
     if (!common.no_plots) {
-      const std::string why = driver::render_plots(common.output, figures);
+      const std::string why = files.draw(figures);
       if (!why.empty()) driver::say(common, "plots: " + why);
     }
+    files.commit();
     driver::say(common, "wrote " + common.output + "/summary.json");
     return exit_code_for(status);
   });

@@ -23,12 +23,16 @@ class Config {
  public:
   // Empty config: every read returns its default.
   Config() = default;
-  // Parses `path`; throws ConfigError when missing or malformed.
+  // Parses `path`; throws ConfigError when it is missing, not a file
+  // (e.g. a directory), unreadable (with the system's reason), larger or
+  // nested deeper than config_guard.h allows, or malformed.
   static Config load(const std::string& path);
   static Config parse(const std::string& text, const std::string& source = "<string>");
 
-  // Each reader overwrites `value` when `key` (dotted path) is present and
-  // valid, and throws ConfigError naming the key otherwise. Ranges are closed.
+  // Each reader overwrites `value` when `key` (dotted path of bare names:
+  // "mission.liftoff_mass_kg" is table mission, key liftoff_mass_kg) is
+  // present and valid, and throws ConfigError naming the key otherwise.
+  // Ranges are closed.
   void read(const std::string& key, double& value,
             double min = -1e300, double max = 1e300);
   void read_positive(const std::string& key, double& value);
@@ -40,7 +44,10 @@ class Config {
             std::optional<std::size_t> size = std::nullopt);
   // True if `key` is present (marks it as known).
   bool has(const std::string& key);
-  // Throws ConfigError listing keys that no reader asked for.
+  // Throws ConfigError listing keys that no reader asked for. Keys are
+  // compared component by component, so a quoted key holding a dot
+  // ("mission.liftoff_mass_kg" = 1 at the top level) is unknown, and so is
+  // a table of an unknown name even when it is empty.
   void reject_unknown_keys() const;
 
   const std::string& source() const { return source_; }
@@ -51,7 +58,7 @@ class Config {
 
   toml::table table_;
   std::string source_;
-  std::set<std::string> known_;
+  std::set<std::vector<std::string>> known_;  // keys asked for, split into components
 };
 
 }  // namespace driver

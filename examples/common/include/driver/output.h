@@ -1,13 +1,20 @@
 #pragma once
-// Result files of a driver run. Files are staged in memory and written by
-// commit(): each goes to a temporary name in the output directory and is
-// renamed into place, so a killed run never leaves a half-written file.
+// Result files of a driver run. Files are staged in memory; commit() writes
+// every one to a temporary in the output directory first, and only when all
+// are written renames them into place together (with the signals held back),
+// then removes what the previous run wrote and this one did not. So the
+// directory holds one run's results: never a half-written file, never
+// results.json without results.csv, never a stale plot beside new data.
 
+#include <memory>
 #include <string>
 #include <utility>
 #include <vector>
 
 #include <nlohmann/json.hpp>
+
+#include "driver/output_directory.h"
+#include "driver/plot.h"
 
 namespace driver {
 
@@ -27,18 +34,47 @@ class CsvTable {
 
 class OutputFiles {
  public:
-  explicit OutputFiles(std::string directory) : directory_(std::move(directory)) {}
+  // Into a directory a driver opened before solving (locked, checked).
+  explicit OutputFiles(OutputDirectory& directory);
+  // Opens `directory` itself at the first draw() or commit().
+  explicit OutputFiles(std::string directory);
+  // Removes the temporaries of a draw() that was not committed.
+  ~OutputFiles();
+  OutputFiles(const OutputFiles&) = delete;
+  OutputFiles& operator=(const OutputFiles&) = delete;
+
+  // A second file of the same name replaces the first. Throws
+  // std::invalid_argument for a name check_output_name() refuses.
   void add(const std::string& name, std::string contents);
   void add_json(const std::string& name, const nlohmann::json& value);
   void add_csv(const std::string& name, const CsvTable& table);
-  // Creates the directory and writes every staged file atomically.
-  // Throws std::runtime_error naming the file on an I/O failure.
-  void commit() const;
-  const std::string& directory() const { return directory_; }
+  // Writes the staged files to their temporaries and draws `figures` from
+  // them into temporary PNGs, which commit() publishes with the rest.
+  // Best effort: returns "" or why no plots were drawn.
+  std::string draw(const std::vector<PlotFigure>& figures);
+  // Publishes every file (see the top of this header) and records them in
+  // the directory's manifest. Throws std::runtime_error naming the file,
+  // with the system's reason, on an I/O failure; no temporary is left.
+  void commit();
+  const std::string& directory() const { return name_; }
 
  private:
-  std::string directory_;
-  std::vector<std::pair<std::string, std::string>> files_;
+  struct Entry {
+    std::string name;
+    std::string contents;
+    bool external = false;  // written by the plot script, not from contents
+    bool written = false;   // the temporary holds the current contents
+    int slot = -1;          // signal_cleanup slot of the temporary
+  };
+  OutputDirectory& open();
+  std::string temporary(const std::string& name) const;
+  void write_temporary(Entry& entry);
+  void discard(Entry& entry);
+
+  std::string name_;
+  OutputDirectory* directory_ = nullptr;
+  std::unique_ptr<OutputDirectory> owned_;
+  std::vector<Entry> files_;
 };
 
 // Writes `contents` to `path` through a temporary file and a rename.
