@@ -1,6 +1,7 @@
 #include "cases.h"
 
 #include <algorithm>
+#include <stdexcept>
 #include <cmath>
 
 namespace stage_mass_driver {
@@ -54,6 +55,11 @@ std::vector<DesignCase> default_designs() {
   };
 }
 
+const std::vector<std::string>& all_methods() {
+  static const std::vector<std::string> methods = {"sweep", "nlopt", "lagrange"};
+  return methods;
+}
+
 DesignReport run_design(const DesignCase& design, const CaseOptions& options) {
   DesignReport r;
   r.design = design;
@@ -64,12 +70,24 @@ DesignReport run_design(const DesignCase& design, const CaseOptions& options) {
     r.message = check.message;
     return r;
   }
-  r.sweep = libopt::stage_mass::solve_sweep(design.problem, options.sweep);
-  r.nlopt = solve_nlopt_staging(design.problem, options.nlopt);
-  r.lagrange = libopt::stage_mass::solve_lagrange(design.problem);
-
-  const std::vector<std::pair<std::string, const StagingSolution*>> methods = {
-      {"sweep", &r.sweep.solution}, {"nlopt", &r.nlopt.solution}, {"lagrange", &r.lagrange.solution}};
+  auto uses = [&options](const std::string& m) {
+    return std::find(options.methods.begin(), options.methods.end(), m) != options.methods.end();
+  };
+  if (options.methods.empty()) throw std::invalid_argument("stage_mass: no method chosen");
+  std::vector<std::pair<std::string, const StagingSolution*>> methods;
+  if (uses("sweep")) {
+    r.sweep = libopt::stage_mass::solve_sweep(design.problem, options.sweep);
+    methods.emplace_back("sweep", &r.sweep.solution);
+  }
+  if (uses("nlopt")) {
+    r.nlopt = solve_nlopt_staging(design.problem, options.nlopt);
+    methods.emplace_back("nlopt", &r.nlopt.solution);
+  }
+  if (uses("lagrange")) {
+    r.lagrange = libopt::stage_mass::solve_lagrange(design.problem);
+    methods.emplace_back("lagrange", &r.lagrange.solution);
+  }
+  for (const auto& m : methods) r.methods.push_back(m.first);
   for (const auto& [name, s] : methods) {
     if (!s->usable()) {
       r.status = s->status;
@@ -87,8 +105,9 @@ DesignReport run_design(const DesignCase& design, const CaseOptions& options) {
       r.max_lambda_T_difference = std::max(r.max_lambda_T_difference, std::fabs(a->lambda_T - b->lambda_T));
     }
   }
-  // The closed form is the most accurate: report it, verified by the others.
-  r.solution = r.lagrange.solution;
+  // The closed form is the most accurate: report it, verified by the others
+  // (the methods run in the order sweep, nlopt, lagrange).
+  r.solution = *methods.back().second;
   r.masses = libopt::stage_mass::stage_masses(design.problem, r.solution.lambda);
   r.optimality = libopt::stage_mass::check_optimality(design.problem, r.solution.lambda);
   if (!r.active_bounds_agree) {

@@ -47,7 +47,14 @@ struct DesignCase {
 // Tewari 8.5 (β2 = 1.5 and 1.75) and 8.6: 5000 kg, 9.5 km/s.
 std::vector<DesignCase> default_designs();
 
+// "sweep", "nlopt", "lagrange": every method the driver can cross-check.
+const std::vector<std::string>& all_methods();
+
 struct CaseOptions {
+  // The methods to run and cross-check (at least one; the sweep handles at
+  // most sweep.max_stages stages). Lagrange's closed form is reported when
+  // it runs, else NLopt's, else the sweep's.
+  std::vector<std::string> methods = all_methods();
   libopt::stage_mass::SweepOptions sweep;
   libopt::NloptOptions nlopt = default_staging_nlopt_options();
   double agreement_tolerance = 1e-8;  // max |λ difference| between methods
@@ -61,6 +68,7 @@ struct DesignReport {
   libopt::Status status = libopt::Status::kSolverFailure;
   std::string message;
   double max_delta_v_mps = 0;
+  std::vector<std::string> methods;    // the methods that ran
   libopt::stage_mass::SweepResult sweep;
   NloptStagingResult nlopt;
   libopt::stage_mass::LagrangeResult lagrange;

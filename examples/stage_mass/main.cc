@@ -11,9 +11,20 @@ int main(int argc, char** argv) {
   CLI::App app("Stage-mass optimisation: trade-off derivatives and optimal staging", "stage_mass");
   driver::CommonOptions common;
   driver::add_common_options(app, common);
+  std::vector<std::string> methods;
+  app.add_option("--methods", methods,
+                 "methods to run and cross-check, comma-separated (default sweep,nlopt,lagrange; "
+                 "the sweep handles at most 5 stages)")
+      ->delimiter(',')
+      ->check(CLI::IsMember(stage_mass_driver::all_methods()));
   return driver::run_driver(app, argc, argv, [&]() {
+    for (std::size_t i = 0; i < methods.size(); ++i) {
+      for (std::size_t j = 0; j < i; ++j) {
+        if (methods[i] == methods[j]) throw driver::ConfigError("--methods names '" + methods[i] + "' twice");
+      }
+    }
     driver::Config config = driver::load_config(common);
-    const stage_mass_driver::Settings settings = stage_mass_driver::read_settings(config);
+    const stage_mass_driver::Settings settings = stage_mass_driver::read_settings(config, methods);
     // Before solving: an unusable or busy --output is a usage error found now.
     driver::OutputDirectory output(common.output);
 

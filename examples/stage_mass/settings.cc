@@ -1,5 +1,6 @@
 #include "settings.h"
 
+#include <algorithm>
 #include <cmath>
 #include <sstream>
 
@@ -64,8 +65,11 @@ DesignCase read_design(driver::Config& config) {
   DesignCase d = default_designs().front();
   d.name = "custom";
   config.read("design.name", d.name);
-  if (d.name.empty() || d.name.find_first_not_of("abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMNOPQRSTUVWXYZ0123456789_-") != std::string::npos) {
-    fail(config, "design.name", "must be non-empty and use only letters, digits, '_' and '-'");
+  if (d.name.empty() || d.name.size() > kMaxDesignNameLength ||
+      d.name.find_first_not_of("abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMNOPQRSTUVWXYZ0123456789_-") != std::string::npos) {
+    fail(config, "design.name",
+         "must be 1 to " + std::to_string(kMaxDesignNameLength) +
+             " characters long and use only letters, digits, '_' and '-' (it names the output files)");
   }
   config.read_positive("design.delta_v_mps", d.problem.delta_v_mps);
   config.read_positive("design.payload_kg", d.problem.payload_kg);
@@ -93,16 +97,30 @@ DesignCase read_design(driver::Config& config) {
 
 }  // namespace
 
-Settings read_settings(driver::Config& config) {
+Settings read_settings(driver::Config& config, const std::vector<std::string>& cli_methods) {
   Settings s;
   read_tradeoff(config, s.tradeoff);
   if (has_design(config)) s.designs = {read_design(config)};
+  config.read("solver.methods", s.options.methods, all_methods());
+  if (!cli_methods.empty()) s.options.methods = cli_methods;
   std::string algorithm = libopt::to_string(s.options.nlopt.algorithm);
   config.read("solver.nlopt_algorithm", algorithm, {"slsqp", "auglag_lbfgs", "auglag_mma"});
   libopt::parse_nlopt_algorithm(algorithm, &s.options.nlopt.algorithm);
   config.read("solver.sweep_points", s.options.sweep.points_per_dimension, 3, 2001);
   config.read("solver.agreement_tolerance", s.options.agreement_tolerance, 1e-15, 1e-2);
   config.reject_unknown_keys();
+  // Before any work: the sweep's cost grows like 50^(N-1).
+  const bool sweep = std::find(s.options.methods.begin(), s.options.methods.end(), "sweep") !=
+                     s.options.methods.end();
+  for (const DesignCase& d : s.designs) {
+    if (sweep && static_cast<int>(d.problem.stages()) > s.options.sweep.max_stages) {
+      throw driver::ConfigError(
+          "design '" + d.name + "' has " + std::to_string(d.problem.stages()) + " stages; the sweep handles at most " +
+          std::to_string(s.options.sweep.max_stages) +
+          " (its cost grows exponentially): leave it out with --methods lagrange,nlopt or, in the config, "
+          "[solver] methods = [\"nlopt\", \"lagrange\"]");
+    }
+  }
   return s;
 }
 

@@ -67,24 +67,40 @@ json design_json(const DesignReport& d) {
                                       " should not exist: the optimum gives it no mass"}});
   }
   j["active_bounds"] = active;
-  const auto& in = d.lagrange.interior;
-  j["interior_stationary_point"] = {{"lambda", in.lambda}, {"lambda_T", in.lambda_T}, {"feasible", in.feasible}};
-  json sweep = method_json(d.sweep.solution);
-  if (!d.sweep.levels.empty()) {
-    sweep["grid_best_feasible_on_edge"] = d.sweep.levels.front().best_feasible_on_edge;
-    sweep["levels"] = d.sweep.levels.size();
+  json methods = json::object();
+  for (const std::string& m : d.methods) {
+    if (m == "sweep") {
+      json sweep = method_json(d.sweep.solution);
+      if (!d.sweep.levels.empty()) {
+        sweep["grid_best_feasible_on_edge"] = d.sweep.levels.front().best_feasible_on_edge;
+        sweep["levels"] = d.sweep.levels.size();
+      }
+      methods["sweep"] = sweep;
+    } else if (m == "nlopt") {
+      json nlopt = method_json(d.nlopt.solution);
+      nlopt["full_problem"] = d.nlopt.full.BriefReport();
+      nlopt["full_problem_lambda"] = d.nlopt.full_lambda;
+      if (!s.active_bounds.empty()) nlopt["reduced_problem"] = d.nlopt.reduced.BriefReport();
+      methods["nlopt"] = nlopt;
+    } else if (m == "lagrange") {
+      const auto& in = d.lagrange.interior;
+      j["interior_stationary_point"] = {{"lambda", in.lambda}, {"lambda_T", in.lambda_T}, {"feasible", in.feasible}};
+      methods["lagrange"] = method_json(d.lagrange.solution);
+    }
   }
-  json nlopt = method_json(d.nlopt.solution);
-  nlopt["full_problem"] = d.nlopt.full.BriefReport();
-  nlopt["full_problem_lambda"] = d.nlopt.full_lambda;
-  if (!s.active_bounds.empty()) nlopt["reduced_problem"] = d.nlopt.reduced.BriefReport();
-  j["methods"] = {{"sweep", sweep}, {"nlopt", nlopt}, {"lagrange", method_json(d.lagrange.solution)}};
+  j["methods"] = methods;
   j["max_method_difference"] = {{"lambda", d.max_lambda_difference}, {"lambda_T", d.max_lambda_T_difference}};
   j["optimality"] = {{"satisfied", d.optimality.satisfied},
                      {"delta_v_residual_mps", d.optimality.delta_v_residual_mps},
                      {"stationarity_residual", d.optimality.stationarity_residual},
                      {"multiplier_s_per_m", d.optimality.multiplier_s_per_m}};
   return j;
+}
+
+std::string join(const std::vector<std::string>& names) {
+  std::string out;
+  for (const std::string& n : names) out += (out.empty() ? "" : ", ") + n;
+  return out;
 }
 
 std::string fmt(const char* format, double v) {
@@ -205,7 +221,7 @@ std::vector<std::string> report_lines(const RunResults& r) {
                       (s.lambda[k] == 1.0 ? "  (bound active: stage should not exist)" : ""));
     }
     lines.push_back("  lambda_T " + fmt("%.8f", s.lambda_T) + ", lift-off mass " +
-                    fmt("%.1f", d.masses.liftoff_mass_kg) + " kg; methods agree to " +
+                    fmt("%.1f", d.masses.liftoff_mass_kg) + " kg; " + join(d.methods) + " agree to " +
                     fmt("%.1e", d.max_lambda_difference));
   }
   return lines;

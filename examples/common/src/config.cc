@@ -255,6 +255,27 @@ void Config::read(const std::string& key, std::vector<double>& value,
   value = out;
 }
 
+void Config::read(const std::string& key, std::vector<std::string>& value,
+                  const std::vector<std::string>& allowed) {
+  const toml::node* node = find(key);
+  if (!node) return;
+  const auto* array = node->as_array();
+  std::string list;
+  for (const auto& a : allowed) list += (list.empty() ? "" : ", ") + a;
+  if (!array || array->empty()) fail(key, "must be a non-empty array of strings from: " + list);
+  std::vector<std::string> out;
+  for (const auto& element : *array) {
+    auto s = element.value_exact<std::string>();
+    if (!s) fail(key, "must be an array of strings");
+    if (!allowed.empty() && std::find(allowed.begin(), allowed.end(), *s) == allowed.end()) {
+      fail(key, "holds '" + *s + "'; allowed: " + list);
+    }
+    if (std::find(out.begin(), out.end(), *s) != out.end()) fail(key, "names '" + *s + "' twice");
+    out.push_back(*s);
+  }
+  value = out;
+}
+
 void Config::reject_unknown_keys() const {
   std::vector<Leaf> leaves;
   Path prefix;

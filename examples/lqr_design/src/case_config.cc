@@ -1,5 +1,6 @@
 #include "case_config.h"
 
+#include <filesystem>
 #include <vector>
 
 namespace lqr_design {
@@ -42,13 +43,23 @@ void read_rendezvous(driver::Config& c, RendezvousSettings& s) {
   read_vector(c, p + "x0_vbar", s.initial.vbar, -1e300, false);
   read_vector(c, p + "x0_rbar", s.initial.rbar, -1e300, false);
   c.read(p + "settle_decay", s.settle_decay, 10, 1e15);
-  c.read(p + "samples", s.samples, 2, 10000000);
+  // Every variant keeps its whole response: the upper end keeps the default
+  // 33 variants near 300 MB (validate() bounds variants x samples too).
+  c.read(p + "samples", s.samples, 2, kMaxSamples);
   read_tolerances(c, "rendezvous", s.ode);
 }
 
 void read_vlm(driver::Config& c, VlmSettings& s) {
   const std::string p = "vlm.";
   c.read(p + "table", s.table_path);
+  if (!s.table_path.empty()) {
+    // Only a regular file: a directory or a device (/dev/zero) is no table.
+    std::error_code ec;
+    if (!std::filesystem::is_regular_file(s.table_path, ec)) {
+      throw driver::ConfigError("config '" + c.source() + "': key 'vlm.table' names '" + s.table_path +
+                                "', which is not a readable file");
+    }
+  }
   c.read(p + "design_time_s", s.design_time_s, 0, 1e4);
   Eigen::VectorXd q = s.weights.q_diag;
   read_vector(c, p + "q_diag", q, 0, false);
@@ -66,11 +77,12 @@ void read_vlm(driver::Config& c, VlmSettings& s) {
   c.read(p + "pitch_end_deg", s.scenario.pitch_end_deg, -180, 180);
   c.read(p + "pitch_start_s", s.scenario.pitch_start_s, 0, 1e4);
   c.read(p + "pitch_end_s", s.scenario.pitch_end_s, 0, 1e4);
-  c.read_positive(p + "step_horizon_s", s.step_horizon_s);
+  c.read(p + "step_horizon_s", s.step_horizon_s, 1e-2, kMaxStepHorizonS);
   c.read(p + "sim_start_s", s.sim_start_s, 0, 1e4);
   c.read(p + "report_end_s", s.report_end_s, 0, 1e4);
   c.read(p + "sim_end_s", s.sim_end_s, 0, 1e4);
-  c.read(p + "output_step_s", s.output_step_s, 1e-5, 10);
+  // Every output point is a row of vlm_flight.csv: 1 ms gives 82 000 rows.
+  c.read(p + "output_step_s", s.output_step_s, kMinOutputStepS, 10);
   read_tolerances(c, "vlm", s.ode);
 }
 

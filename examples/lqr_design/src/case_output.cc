@@ -53,12 +53,15 @@ nlohmann::json vlm_summary(const VlmSettings& settings, const VlmResults& r) {
   out["wn"] = r.shape.wn;
   out["zeta"] = r.shape.zeta;
   out["alpha"] = r.shape.alpha;
+  // Figures of a failed integration are not results: left out, not zeros.
+  if (!libopt::succeeded(r.step_response.status)) return out;
   out["overshoot_pct"] = r.overshoot_pct;
+  out["no_authority_times_s"] = r.no_authority_times_s;
+  if (!libopt::succeeded(r.flight.status)) return out;
   out["max_deflection_deg"] = r.max_deflection_deg;
   out["max_commanded_deflection_deg"] = r.max_commanded_deflection_deg;
   out["max_tracking_error_deg"] = r.max_tracking_error_deg;
   out["tailoff_max_deflection_deg"] = r.tailoff_max_deflection_deg;
-  out["no_authority_times_s"] = r.no_authority_times_s;
   return out;
 }
 

@@ -86,8 +86,10 @@ int main(int argc, char** argv) {
       lqr_design::add_vlm_outputs(r, files, figures);
       cases.push_back("vlm");
       merge(r.status);
-      driver::say(common, r.care.usable() ? format_vlm(r)
-                                          : "vlm: " + libopt::to_string(r.status) + " (" + r.message + ")");
+      // Peaks only from a completed flight simulation.
+      driver::say(common, r.status == libopt::Status::kConverged
+                              ? format_vlm(r)
+                              : "vlm: " + libopt::to_string(r.status) + " (" + r.message + ")");
     }
     summary["status"] = libopt::to_string(status);
     summary["cases"] = cases;

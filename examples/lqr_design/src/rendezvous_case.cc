@@ -17,7 +17,17 @@ void validate(const RendezvousSettings& settings) {
   settings.weights.validate();
   settings.initial.validate();
   if (settings.n_max < 0) throw std::invalid_argument("rendezvous: n_max must be >= 0");
-  if (settings.samples < 2) throw std::invalid_argument("rendezvous: samples must be >= 2");
+  if (settings.samples < 2 || settings.samples > kMaxSamples) {
+    throw std::invalid_argument("rendezvous: samples must lie in [2, " + std::to_string(kMaxSamples) + "]");
+  }
+  const double variants = 3.0 * (1 + 2 * settings.n_max);
+  if (variants * settings.samples > kMaxTotalSamples) {
+    throw std::invalid_argument(
+        "rendezvous: n_max = " + std::to_string(settings.n_max) + " gives " +
+        std::to_string(static_cast<int>(variants)) + " variants of " + std::to_string(settings.samples) +
+        " samples each, more than the " + std::to_string(static_cast<long>(kMaxTotalSamples)) +
+        " samples kept in memory: lower rendezvous.samples or rendezvous.n_max");
+  }
   if (!(settings.settle_decay > 1)) throw std::invalid_argument("rendezvous: settle_decay must be > 1");
   std::string why;
   if (!settings.ode.IsValid(&why)) throw std::invalid_argument("rendezvous: " + why);

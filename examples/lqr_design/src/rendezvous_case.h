@@ -14,6 +14,11 @@
 
 namespace lqr_design {
 
+// What the driver can serve: the responses of every variant are kept in
+// memory (about 100 bytes a sample).
+constexpr int kMaxSamples = 100001;
+constexpr double kMaxTotalSamples = 4e6;  // variants x samples, about 400 MB
+
 struct RendezvousSettings {
   libopt::lqr::OrbitParameters orbit;
   libopt::lqr::WeightDesign weights;

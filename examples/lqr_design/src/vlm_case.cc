@@ -17,10 +17,22 @@ void require(bool ok, const std::string& message) {
   if (!ok) throw std::invalid_argument("vlm: " + message);
 }
 
-std::vector<double> grid(double start, double end, double step) {
+// Output times from start to end every `step`. A time a rounding error
+// from a breakpoint (sorted) is put on it: the integrator stops exactly at
+// a breakpoint and cannot restart towards a time 1e-15 s away (CVODES
+// CV_TOO_CLOSE).
+std::vector<double> grid(double start, double end, double step,
+                         const std::vector<double>& breakpoints = {}) {
   std::vector<double> t;
   const long n = std::lround(std::ceil((end - start) / step - 1e-9));
-  for (long i = 0; i <= n; ++i) t.push_back(std::min(end, start + step * i));
+  for (long i = 0; i <= n; ++i) {
+    double ti = std::min(end, start + step * i);
+    const auto b = std::lower_bound(breakpoints.begin(), breakpoints.end(), ti);
+    for (auto it : {b, b == breakpoints.begin() ? b : b - 1}) {
+      if (it != breakpoints.end() && std::abs(*it - ti) <= 1e-9 * std::max(1.0, std::abs(ti))) ti = *it;
+    }
+    if (t.empty() || ti > t.back()) t.push_back(ti);
+  }
   return t;
 }
 
@@ -38,7 +50,12 @@ void validate(const VlmSettings& s) {
               s.report_end_s <= s.sim_end_s && s.sim_end_s <= table.end_time(),
           "need table start <= sim_start_s < report_end_s <= sim_end_s <= table end");
   require(table.at(s.sim_start_s).U > 0, "sim_start_s must be after lift-off (U > 0)");
-  require(s.output_step_s > 0 && s.step_horizon_s > 0, "output_step_s and step_horizon_s must be > 0");
+  require(s.output_step_s >= kMinOutputStepS && s.step_horizon_s > 0 && s.step_horizon_s <= kMaxStepHorizonS,
+          "need output_step_s >= " + std::to_string(kMinOutputStepS) + " and 0 < step_horizon_s <= " +
+              std::to_string(kMaxStepHorizonS));
+  require((s.sim_end_s - s.sim_start_s) / s.output_step_s <= kMaxOutputPoints,
+          "(sim_end_s - sim_start_s) / output_step_s gives more than " +
+              std::to_string(static_cast<long>(kMaxOutputPoints)) + " output points: raise output_step_s");
   s.scenario.validate();
   require(s.weights.q_diag.allFinite() && s.weights.q_diag.minCoeff() >= 0 && s.weights.r > 0,
           "q_diag must be >= 0 and r > 0");
@@ -88,7 +105,7 @@ VlmResults run_vlm(const VlmSettings& s) {
   libopt::OdeOptions ode = s.ode;
   ode.discontinuities = loop.breakpoints();
   r.flight = libopt::integrate(loop.as_rhs(), s.sim_start_s, Eigen::VectorXd::Zero(kPitchStateSize),
-                               grid(s.sim_start_s, s.sim_end_s, s.output_step_s), ode);
+                               grid(s.sim_start_s, s.sim_end_s, s.output_step_s, ode.discontinuities), ode);
   for (std::size_t i = 0; i < r.flight.times.size(); ++i) {
     const double t = r.flight.times[i];
     const Eigen::VectorXd& x = r.flight.states[i];

@@ -15,6 +15,12 @@
 
 namespace lqr_design {
 
+// What the driver can serve: output points are kept in memory and written
+// to vlm_flight.csv, step-response points every 1 ms.
+constexpr double kMinOutputStepS = 1e-3;
+constexpr double kMaxOutputPoints = 1e6;
+constexpr double kMaxStepHorizonS = 100;
+
 struct VlmSettings {
   std::string table_path;          // empty: the table shipped with libopt::lqr
   double design_time_s = 60;       // max dynamic pressure

@@ -61,7 +61,8 @@ Settings read_settings(driver::Config& file, const std::string& cli_config_name,
   try {
     vls::validate(c);
   } catch (const std::invalid_argument& err) {
-    throw driver::ConfigError(err.what());
+    if (file.source().empty()) throw driver::ConfigError(err.what());
+    throw driver::ConfigError("config '" + file.source() + "': " + err.what());
   }
   return s;
 }

@@ -1,6 +1,7 @@
 #include "libopt/problems/vls/vehicle.h"
 
 #include <cmath>
+#include <sstream>
 #include <stdexcept>
 
 namespace libopt::vls {
@@ -21,6 +22,13 @@ Stage solid(const std::string& name, double propellant, double burn_time, double
 std::vector<Stage> nominal_three_stages() {
   return {solid("stage 1", 28888, 63, 2550, 5922, 1), solid("stage 2", 7184, 62, 2716, 1664, 2),
           solid("stage 3", 4452, 58, 2696, 0, 0)};
+}
+
+std::string number(double v) {
+  std::ostringstream s;
+  s.precision(10);
+  s << v;
+  return s.str();
 }
 
 }  // namespace
@@ -75,6 +83,19 @@ void validate(const Configuration& c) {
   require(e.reference_area_m2 >= 0, "reference_area_m2 must be non-negative");
   const Mission& m = c.mission;
   require(m.initial_radius_m > 0, "initial_radius_m must be positive");
+  // Cross-field: a start below the surface or a dry mass the vehicle cannot
+  // carry is a mistake in the input, not a problem for the solver.
+  require(m.initial_radius_m >= e.earth_radius_m,
+          "mission.initial_radius_m (" + number(m.initial_radius_m) +
+              " m) lies below environment.earth_radius_m (" + number(e.earth_radius_m) +
+              " m): the launch pad must be on or above the surface");
+  // The last stage reaches orbit with its structure: only earlier ones drop theirs.
+  const double burnout_mass = mass + c.stages.back().dropped_mass_kg;
+  require(m.reference_dry_mass_kg <= burnout_mass,
+          "mission.reference_dry_mass_kg (" + number(m.reference_dry_mass_kg) +
+              " kg) exceeds the " + number(burnout_mass) +
+              " kg left when every stage has burned out (mission.liftoff_mass_kg minus the stages' "
+              "propellant and the structure dropped before the last): the payload would be negative");
   require(m.target_radius_m > m.initial_radius_m, "target_radius_m must exceed initial_radius_m");
   require(std::isfinite(m.initial_tangential_mps), "initial_tangential_mps must be finite");
   require(m.reference_dry_mass_kg >= 0, "reference_dry_mass_kg must be non-negative");

@@ -42,6 +42,10 @@ class Config {
             const std::vector<std::string>& allowed = {});
   void read(const std::string& key, std::vector<double>& value,
             std::optional<std::size_t> size = std::nullopt);
+  // A list of strings, each from `allowed` when that is not empty, without
+  // repetitions, at least one.
+  void read(const std::string& key, std::vector<std::string>& value,
+            const std::vector<std::string>& allowed);
   // True if `key` is present (marks it as known).
   bool has(const std::string& key);
   // Throws ConfigError listing keys that no reader asked for. Keys are
