@@ -4,7 +4,6 @@
 #include <csignal>
 #include <cstdlib>
 #include <cstring>
-#include <mutex>
 
 #include <pthread.h>
 #include <unistd.h>
@@ -21,7 +20,6 @@ struct Slot {
 };
 Slot g_slots[kSlots];
 std::atomic<int> g_used{0};  // slots [0, g_used) may hold a path
-std::once_flag g_installed;
 
 void on_signal(int sig) {
   const int used = g_used.load();
@@ -38,11 +36,13 @@ void on_signal(int sig) {
   ::raise(sig);
 }
 
+// Only where the default action would end the process: an ignored signal
+// stays ignored, and a handler of the program's own is left alone.
 void install() {
   for (int sig : kSignals) {
     struct sigaction old;
     if (::sigaction(sig, nullptr, &old) != 0) continue;
-    if (!(old.sa_flags & SA_SIGINFO) && old.sa_handler == SIG_IGN) continue;
+    if ((old.sa_flags & SA_SIGINFO) || old.sa_handler != SIG_DFL) continue;
     struct sigaction sa;
     std::memset(&sa, 0, sizeof sa);
     sa.sa_handler = on_signal;
@@ -62,7 +62,7 @@ sigset_t signal_set() {
 }  // namespace
 
 int add(const std::string& path, bool directory) {
-  std::call_once(g_installed, install);
+  install();  // again each time: after a handler was reset to the default, ours comes back
   char* copy = ::strdup(path.c_str());
   if (!copy) return -1;
   for (int i = 0; i < kSlots; ++i) {

@@ -6,6 +6,7 @@
 
 #include <catch2/catch.hpp>
 
+#include "case_output.h"
 #include "vlm_case.h"
 
 namespace {
@@ -104,4 +105,25 @@ TEST_CASE("no design exists where the nozzle has no authority") {
   const auto r = lqr_design::run_vlm(s);
   CHECK(r.status == libopt::Status::kUnreachable);
   CHECK_THAT(r.message, Catch::Matchers::Contains("(A, B) is not stabilisable"));
+}
+
+TEST_CASE("a failed flight simulation reports no peaks, and the finest output step completes") {
+  lqr_design::VlmSettings s;
+  s.output_step_s = lqr_design::kMinOutputStepS;
+  lqr_design::VlmResults r = lqr_design::run_vlm(s);
+  REQUIRE(r.status == libopt::Status::kConverged);
+  CHECK(r.max_deflection_deg == Approx(2.1336).margin(2e-3));
+  CHECK(lqr_design::vlm_summary(s, r).contains("max_deflection_deg"));
+  // As CVODES reports a failure: the peaks over a partial flight are no result.
+  r.flight.status = libopt::Status::kIntegratorFailure;
+  r.status = r.flight.status;
+  const nlohmann::json j = lqr_design::vlm_summary(s, r);
+  CHECK(j["status"] == "integrator_failure");
+  for (const char* key : {"max_deflection_deg", "max_commanded_deflection_deg", "max_tracking_error_deg",
+                          "tailoff_max_deflection_deg"}) {
+    CHECK_FALSE(j.contains(key));
+  }
+  CHECK(j.contains("KP"));
+  s.output_step_s = 2e-5;
+  CHECK_THROWS_AS(lqr_design::validate(s), std::invalid_argument);
 }

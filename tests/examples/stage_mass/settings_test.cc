@@ -46,7 +46,8 @@ TEST_CASE("config mistakes name the key") {
   CHECK_THROWS_WITH(parse("[solver]\nnlopt_algorithm = \"cobyla\"\n"),
                     "config 'test.toml': key 'solver.nlopt_algorithm' is 'cobyla'; allowed: slsqp, auglag_lbfgs, auglag_mma");
   CHECK_THROWS_WITH(parse("[design]\nname = \"a b\"\n"),
-                    "config 'test.toml': key 'design.name' must be non-empty and use only letters, digits, '_' and '-'");
+                    "config 'test.toml': key 'design.name' must be 1 to 64 characters long and use only letters, "
+                    "digits, '_' and '-' (it names the output files)");
   CHECK_THROWS_WITH(parse("[design]\nspecific_impulse_s = [200, 300]\nexhaust_velocity_mps = [1, 2]\n"),
                     "config 'test.toml': key 'design.specific_impulse_s' and 'design.exhaust_velocity_mps' both "
                     "given: give one");

@@ -3,7 +3,8 @@
 // SIGTERM, SIGHUP or SIGQUIT ends it: its temporaries, its lock file, the
 // output directories it created. The handler only unlinks and rmdirs
 // (async-signal-safe), then lets the signal end the process as before.
-// A signal the process ignores (e.g. SIGHUP under nohup) stays ignored.
+// A signal the process ignores (e.g. SIGHUP under nohup) stays ignored, and
+// a handler the program installed itself is left in place.
 
 #include <string>
 
