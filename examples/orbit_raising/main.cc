@@ -14,33 +14,13 @@
 #include "libopt/solvers/collocation.h"
 #include "libopt/solvers/direct.h"
 #include "libopt/solvers/shooting.h"
+#include "settings.h"
 
 using namespace libopt;
+using orbit_raising_driver::Settings;
+using orbit_raising_driver::read_settings;
 
 namespace {
-
-struct Settings {
-  orbit_raising::Parameters problem;
-  double residual_tolerance = 1e-8;
-  int guess_nodes = 21;
-  int segments = 16;
-};
-
-Settings read_settings(driver::Config& config) {
-  Settings s;
-  config.read_positive("problem.mu", s.problem.mu);
-  config.read("problem.thrust", s.problem.thrust, 0.0, 10.0);
-  config.read("problem.mass_flow", s.problem.mass_flow, 0.0, 10.0);
-  config.read_positive("problem.initial_mass", s.problem.initial_mass);
-  config.read_positive("problem.final_time", s.problem.final_time);
-  config.read_positive("problem.initial_radius", s.problem.initial_radius);
-  config.read("solver.residual_tolerance", s.residual_tolerance, 1e-12, 1e-2);
-  config.read("solver.guess_nodes", s.guess_nodes, 3, 10000);
-  config.read("solver.segments", s.segments, 1, 10000);
-  config.reject_unknown_keys();
-  orbit_raising::validate(s.problem);
-  return s;
-}
 
 // A guess with no costate information beyond a constant: the problem's
 // linear spiral outwards.
