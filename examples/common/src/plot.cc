@@ -6,6 +6,8 @@
 
 #include <unistd.h>
 
+#include "driver/signal_cleanup.h"
+
 namespace driver {
 namespace {
 
@@ -51,9 +53,13 @@ std::string render_plots(const std::string& directory, const std::vector<PlotFig
   }
   const fs::path spec_path = fs::temp_directory_path() /
                              ("libopt-plot-" + std::to_string(::getpid()) + ".json");
+  const int slot = signal_cleanup::add(spec_path.string());  // not left in /tmp by a signal
   {
     std::ofstream out(spec_path);
-    if (!out) return "cannot write plot spec " + spec_path.string();
+    if (!out) {
+      signal_cleanup::release(slot);
+      return "cannot write plot spec " + spec_path.string();
+    }
     out << spec.dump();
   }
   const std::string command = python() + " " + shell_quote(script) + " " +
@@ -61,6 +67,7 @@ std::string render_plots(const std::string& directory, const std::vector<PlotFig
   const int rc = std::system(command.c_str());
   std::error_code ec;
   fs::remove(spec_path, ec);
+  signal_cleanup::release(slot);
   if (rc != 0) return "python3/matplotlib failed (exit " + std::to_string(rc) + "); no plots drawn";
   return "";
 }
