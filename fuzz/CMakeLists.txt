@@ -46,3 +46,18 @@ libopt_fuzzer(fuzz_orbit_settings
   LIBS libopt::orbit_raising libopt_driver)
 libopt_fuzzer(fuzz_lqr_settings SOURCES lqr_settings_fuzzer.cc LIBS lqr_design_cases)
 libopt_fuzzer(fuzz_stage_mass_settings SOURCES stage_mass_settings_fuzzer.cc LIBS stage_mass_cases)
+
+# Smoke runs (2000 inputs each, about 20 s in all): ctest --test-dir build-fuzz.
+# The main build has no such test: it is built with the project's compiler,
+# not clang with libFuzzer.
+enable_testing()
+foreach(name config vls_settings orbit_settings lqr_settings stage_mass_settings)
+  file(GLOB seeds "${CMAKE_CURRENT_SOURCE_DIR}/corpus/${name}/*")
+  string(REPLACE ";" "," seeds "${seeds}")
+  set(corpus "${CMAKE_CURRENT_BINARY_DIR}/smoke-corpus/${name}")
+  file(MAKE_DIRECTORY "${corpus}")
+  add_test(NAME fuzz_smoke_${name}
+           COMMAND fuzz_${name} -runs=2000 -seed_inputs=${seeds} -dict=${CMAKE_CURRENT_SOURCE_DIR}/toml.dict
+                   -max_len=4096 -timeout=10 ${corpus})
+  set_tests_properties(fuzz_smoke_${name} PROPERTIES TIMEOUT 120)
+endforeach()

@@ -6,7 +6,8 @@
 #   scripts/fuzz.sh 200000     # that many runs each
 #   scripts/fuzz.sh 60s        # that many seconds each
 #
-# Build in build-fuzz/ (FUZZ_BUILD_DIR to change), corpora in
+# A smoke run of 2000 inputs per fuzzer: ctest --test-dir build-fuzz (after a
+# build). Build in build-fuzz/ (FUZZ_BUILD_DIR to change), corpora in
 # build-fuzz/corpus/NAME (seeded from fuzz/corpus/NAME), crash inputs in
 # build-fuzz/artifacts/. Exit status 1 if any fuzzer found a crash.
 set -euo pipefail
@@ -31,7 +32,7 @@ for f in "${fuzzers[@]}"; do
   seeds="$root/fuzz/corpus/${f#fuzz_}"
   corpus="$build/corpus/$f"
   mkdir -p "$corpus"
-  [ -d "$seeds" ] && cp -n "$seeds"/* "$corpus"/ 2>/dev/null || true
+  if [ -d "$seeds" ]; then cp -n "$seeds"/* "$corpus"/ 2>/dev/null || true; fi
   log="$build/$f.log"
   echo "== $f (${limit[*]})"
   set +e
@@ -41,8 +42,8 @@ for f in "${fuzzers[@]}"; do
   rc=$?
   set -e
   runs=$(sed -n 's/^stat::number_of_executed_units: *//p' "$log" | tail -1)
-  crashes=$(ls "$build/artifacts/$f-"* 2>/dev/null | wc -l)
-  [ $rc -ne 0 ] && failed=1
+  crashes=$(find "$build/artifacts" -name "$f-*" | wc -l)
+  if [ "$rc" -ne 0 ]; then failed=1; fi
   summary+=("$f: ${runs:-?} executions, exit $rc, $crashes crash/timeout/leak input(s)")
   tail -n 3 "$log"
 done
