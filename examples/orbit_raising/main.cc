@@ -10,33 +10,13 @@
 #include "driver/plot.h"
 #include "libopt/problems/orbit_raising.h"
 #include "libopt/solve.h"
+#include "settings.h"
 
 using namespace libopt;
+using orbit_raising_driver::Settings;
+using orbit_raising_driver::read_settings;
 
 namespace {
-
-struct Settings {
-  orbit_raising::Parameters problem;
-  double residual_tolerance = 1e-8;
-  int guess_nodes = 21;
-  int segments = 16;
-};
-
-Settings read_settings(driver::Config& config) {
-  Settings s;
-  config.read_positive("problem.mu", s.problem.mu);
-  config.read("problem.thrust", s.problem.thrust, 0.0, 10.0);
-  config.read("problem.mass_flow", s.problem.mass_flow, 0.0, 10.0);
-  config.read_positive("problem.initial_mass", s.problem.initial_mass);
-  config.read_positive("problem.final_time", s.problem.final_time);
-  config.read_positive("problem.initial_radius", s.problem.initial_radius);
-  config.read("solver.residual_tolerance", s.residual_tolerance, 1e-12, 1e-2);
-  config.read("solver.guess_nodes", s.guess_nodes, 3, 10000);
-  config.read("solver.segments", s.segments, 1, 10000);
-  config.reject_unknown_keys();
-  orbit_raising::validate(s.problem);
-  return s;
-}
 
 // A guess with no costate information beyond a constant: the problem's
 // linear spiral outwards, λ̃ = (−1, 0, −1, −1) (physical: the cost scale is 1).
@@ -68,6 +48,8 @@ int main(int argc, char** argv) {
   return driver::run_driver(app, argc, argv, [&]() -> int {
     driver::Config config = driver::load_config(common);
     const Settings settings = read_settings(config);
+    // Before solving: an unusable or busy --output is a usage error found now.
+    driver::OutputDirectory output(common.output);
 
     // One statement, one call: the back-end is an option.
     const OcpProblem problem = orbit_raising::make_problem(settings.problem);
@@ -112,13 +94,11 @@ int main(int argc, char** argv) {
                    phi * 180.0 / M_PI, phase.lambda(0, j), phase.lambda(1, j),
                    phase.lambda(2, j), phase.lambda(3, j), phase.H(j)});
     }
-    driver::OutputFiles files(common.output);
+    driver::OutputFiles files(output);
     files.add_json("summary.json", summary);
     if (has_trajectory) files.add_csv("trajectory.csv", csv);
-    files.commit();
     if (has_trajectory && !common.no_plots) {
-      const std::string why = driver::render_plots(
-          common.output,
+      const std::string why = files.draw(
           {{"trajectory.png", "Bryson & Ho orbit transfer (" + method + ")", 2,
             {{"trajectory.csv", "t", {"r"}, "radius", "t", "r"},
              {"trajectory.csv", "t", {"u", "v"}, "velocities", "t", ""},
@@ -126,6 +106,7 @@ int main(int argc, char** argv) {
              {"trajectory.csv", "t", {"lambda_r", "lambda_u", "lambda_v"}, "costates", "t", ""}}}});
       if (!why.empty()) driver::say(common, "plots: " + why);
     }
+    files.commit();
     return solved ? driver::kExitSolved : driver::kExitFailed;
   });
 }
