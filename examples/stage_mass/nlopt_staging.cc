@@ -49,7 +49,7 @@ NloptStagingResult solve_nlopt_staging(const libopt::stage_mass::StagingProblem&
   s.evaluations = a.summary.evaluations;
   if (!a.summary.usable()) {
     s.status = a.summary.status;
-    s.message = "full problem: " + a.summary.BriefReport() + ": " + a.summary.message;
+    s.message = "full problem: " + a.summary.brief_report() + ": " + a.summary.message;
     return r;
   }
   r.full_lambda = full.full_lambda(a.x);
@@ -70,7 +70,7 @@ NloptStagingResult solve_nlopt_staging(const libopt::stage_mass::StagingProblem&
     s.evaluations += b.summary.evaluations;
     if (!b.summary.usable()) {
       s.status = b.summary.status;
-      s.message = "reduced problem: " + b.summary.BriefReport() + ": " + b.summary.message;
+      s.message = "reduced problem: " + b.summary.brief_report() + ": " + b.summary.message;
       return r;
     }
     x = b.x;

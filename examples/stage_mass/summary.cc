@@ -78,9 +78,9 @@ json design_json(const DesignReport& d) {
       methods["sweep"] = sweep;
     } else if (m == "nlopt") {
       json nlopt = method_json(d.nlopt.solution);
-      nlopt["full_problem"] = d.nlopt.full.BriefReport();
+      nlopt["full_problem"] = d.nlopt.full.brief_report();
       nlopt["full_problem_lambda"] = d.nlopt.full_lambda;
-      if (!s.active_bounds.empty()) nlopt["reduced_problem"] = d.nlopt.reduced.BriefReport();
+      if (!s.active_bounds.empty()) nlopt["reduced_problem"] = d.nlopt.reduced.brief_report();
       methods["nlopt"] = nlopt;
     } else if (m == "lagrange") {
       const auto& in = d.lagrange.interior;

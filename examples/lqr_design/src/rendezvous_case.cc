@@ -30,7 +30,7 @@ void validate(const RendezvousSettings& settings) {
   }
   if (!(settings.settle_decay > 1)) throw std::invalid_argument("rendezvous: settle_decay must be > 1");
   std::string why;
-  if (!settings.ode.IsValid(&why)) throw std::invalid_argument("rendezvous: " + why);
+  if (!settings.ode.validate(&why)) throw std::invalid_argument("rendezvous: " + why);
 }
 
 RendezvousResults run_rendezvous(const RendezvousSettings& settings) {

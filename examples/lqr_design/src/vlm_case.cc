@@ -62,7 +62,7 @@ void validate(const VlmSettings& s) {
   require(s.actuator.bandwidth_radps > 0 && s.actuator.limit_deg > 0,
           "actuator bandwidth and deflection limit must be > 0");
   std::string why;
-  require(s.ode.IsValid(&why), why);
+  require(s.ode.validate(&why), why);
 }
 
 VlmResults run_vlm(const VlmSettings& s) {

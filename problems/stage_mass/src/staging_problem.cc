@@ -115,7 +115,7 @@ std::vector<double> expand_lambda(const std::vector<double>& reduced_lambda,
   return lambda;
 }
 
-std::string StagingSolution::BriefReport() const {
+std::string StagingSolution::brief_report() const {
   std::ostringstream s;
   s << to_string(status) << ": lambda = (";
   for (std::size_t k = 0; k < lambda.size(); ++k) s << (k ? ", " : "") << detail::fixed(lambda[k], 8);

@@ -178,7 +178,7 @@ bool sweep_level(const StagingProblem& reduced, const SweepOptions& o, SweepLeve
 
 }  // namespace
 
-bool SweepOptions::IsValid(std::string* why) const {
+bool SweepOptions::validate(std::string* why) const {
   auto fail = [why](const std::string& m) {
     if (why) *why = m;
     return false;
@@ -196,7 +196,7 @@ SweepResult solve_sweep(const StagingProblem& problem, const SweepOptions& optio
   SweepResult r;
   StagingSolution& s = r.solution;
   std::string why;
-  if (!options.IsValid(&why)) {
+  if (!options.validate(&why)) {
     s.status = Status::kInvalidInput;
     s.message = "sweep options: " + why;
     return r;

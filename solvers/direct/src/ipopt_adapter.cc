@@ -90,15 +90,15 @@ class TranscriptionTnlp final : public Ipopt::TNLP {
     return true;
   }
   bool eval_f(Ipopt::Index, const Ipopt::Number* x, bool new_x, Ipopt::Number& f) override {
-    return guard([&] { return nlp_.objective(x, fresh(new_x), &f); });
+    return note(guard([&] { return nlp_.objective(x, fresh(new_x), &f); }));
   }
   bool eval_grad_f(Ipopt::Index, const Ipopt::Number* x, bool new_x,
                    Ipopt::Number* grad) override {
-    return guard([&] { return nlp_.objective_gradient(x, fresh(new_x), grad); });
+    return note(guard([&] { return nlp_.objective_gradient(x, fresh(new_x), grad); }));
   }
   bool eval_g(Ipopt::Index, const Ipopt::Number* x, bool new_x, Ipopt::Index,
               Ipopt::Number* g) override {
-    return guard([&] { return nlp_.constraints(x, fresh(new_x), g); });
+    return note(guard([&] { return nlp_.constraints(x, fresh(new_x), g); }));
   }
   bool eval_jac_g(Ipopt::Index, const Ipopt::Number* x, bool new_x, Ipopt::Index,
                   Ipopt::Index, Ipopt::Index* rows, Ipopt::Index* cols,
@@ -107,7 +107,7 @@ class TranscriptionTnlp final : public Ipopt::TNLP {
       nlp_.jacobian_structure(rows, cols);
       return true;
     }
-    return guard([&] { return nlp_.jacobian_values(x, fresh(new_x), values); });
+    return note(guard([&] { return nlp_.jacobian_values(x, fresh(new_x), values); }));
   }
   bool eval_h(Ipopt::Index, const Ipopt::Number* x, bool new_x, Ipopt::Number obj_factor,
               Ipopt::Index, const Ipopt::Number* lambda, bool, Ipopt::Index,
@@ -120,6 +120,11 @@ class TranscriptionTnlp final : public Ipopt::TNLP {
     const bool ok =
         guard([&] { return nlp_.hessian_values(x, obj_factor, lambda, values, &scratch_); });
     if (!ok && guard([&] { return nlp_.evaluate_first(x, &ws_); })) run_->hessian_failed = true;
+    return ok;
+  }
+  // Keeps the first place a function was not finite, for the message.
+  bool note(bool ok) {
+    if (!ok && run_->non_finite.empty() && !ws_.non_finite.empty()) run_->non_finite = ws_.non_finite;
     return ok;
   }
   void finalize_solution(Ipopt::SolverReturn, Ipopt::Index n, const Ipopt::Number* x,
@@ -298,6 +303,7 @@ IpoptRun run_ipopt(const Transcription& nlp, const Eigen::VectorXd& start,
   run.message = m.message;
   if (!tnlp->exception_message().empty())
     run.message += " (a problem function threw: " + tnlp->exception_message() + ")";
+  if (!run.non_finite.empty()) run.message += " (first at " + run.non_finite + ")";
   Ipopt::SmartPtr<Ipopt::SolveStatistics> stats = app->Statistics();
   if (IsValid(stats)) {
     run.iterations = stats->IterationCount();

@@ -23,6 +23,7 @@ struct IpoptRun {
   Eigen::VectorXd x, lambda;  // primal point and constraint multipliers
   Eigen::VectorXd z_lower, z_upper;  // bound multipliers
   bool hessian_failed = false;  // the Lagrangian Hessian was not finite where f, g were
+  std::string non_finite;       // where a function first returned NaN/Inf (see Workspace)
 };
 
 // `warm` null: Ipopt's own initialisation (least-squares constraint

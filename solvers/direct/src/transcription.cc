@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <limits>
 #include <map>
 #include <stdexcept>
@@ -273,6 +274,7 @@ bool Transcription::evaluate_first(const double* x, Workspace* ws) const {
       PhaseEvaluation& ev = ws->points[k][i];
       ph.sp.evaluate(t, xs, u, DerivativeOrder::kFirst, PhaseVariables::kAll, nullptr, &ev);
       finite = ev.finite;
+      if (!finite) ws->non_finite = describe_non_finite(k, i, problem_->time_scale() * t, ev);
     }
   }
   for (int e = 0; e <= N && finite; ++e) {
@@ -280,10 +282,32 @@ bool Transcription::evaluate_first(const double* x, Workspace* ws) const {
     events_[e].evaluate(scaled_event_time(x, e), ws->x_minus[e], ws->x_plus[e], DerivativeOrder::kFirst,
                         1.0, nullptr, &ws->events[e]);
     finite = ws->events[e].finite;
+    if (!finite) {
+      const EventEvaluation& ee = ws->events[e];
+      ws->non_finite = "event " + std::to_string(e) + " (" + problem_->event_name(e) + "): " +
+                       (!ee.psi.allFinite() ? "constraints" : std::isfinite(ee.phi) ? "derivatives" : "cost") +
+                       " not finite";
+    }
   }
+  if (finite) ws->non_finite.clear();
   ws->valid = true;
   ws->finite = finite;
   return finite;
+}
+
+std::string Transcription::describe_non_finite(int k, int i, double t, const PhaseEvaluation& ev) const {
+  const char* what = !ev.f.allFinite()                       ? "dynamics"
+                     : !std::isfinite(ev.L)                  ? "running cost"
+                     : !ev.g.allFinite()                     ? "path constraints"
+                     : !ev.df.allFinite()                    ? "derivatives of the dynamics"
+                     : !ev.dL.allFinite()                    ? "derivatives of the running cost"
+                                                             : "derivatives of the path constraints";
+  const std::string& name = problem_->phase_options(k).name;
+  char where[160];
+  std::snprintf(where, sizeof where, "point %d (%s, tau = %.6g, t = %.6g s)", i, i % 2 == 0 ? "node" : "midpoint",
+                phases_[k].tau_points(i), t);
+  return "phase " + std::to_string(k) + (name.empty() ? "" : " (" + name + ")") + " " + where + ": " + what +
+         " not finite";
 }
 
 bool Transcription::objective(const double* x, Workspace* ws, double* f) const {

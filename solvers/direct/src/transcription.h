@@ -26,6 +26,9 @@ struct Workspace {
   Eigen::MatrixXd block;            // Jacobian of one interval's defects
   bool valid = false;  // evaluations belong to the current x
   bool finite = true;
+  // Where the first non-finite value of the current x came from: phase,
+  // point (τ, t) and function, or the event ("" while everything is finite).
+  std::string non_finite;
 };
 
 // Memory of the Hessian evaluation, kept across calls so that the
@@ -124,6 +127,8 @@ class Transcription {
     std::vector<std::vector<int>> hess_point;  // per point: nonzero index per local pair
     Eigen::VectorXd lower, upper;  // of z = (x̃, u) per point
   };
+  // "phase k (name) point i (node, tau = …, t = … s): dynamics not finite".
+  std::string describe_non_finite(int k, int i, double t, const PhaseEvaluation& ev) const;
   // Variables of a point's local block (z then free end times).
   std::vector<int> point_locals(int k, int i) const;
   std::vector<int> event_locals(int e) const;

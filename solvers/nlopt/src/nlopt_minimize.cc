@@ -158,7 +158,7 @@ NloptResult nlopt_minimize(const NloptProblem& problem, const Eigen::VectorXd& x
   s.algorithm = to_string(options.algorithm);
   s.nlopt_result = "NOT_RUN";
   std::string why;
-  if (!options.IsValid(&why)) {
+  if (!options.validate(&why)) {
     s.status = Status::kInvalidInput;
     s.message = "invalid NLopt options: " + why;
     return result;

@@ -27,7 +27,7 @@ bool parse_nlopt_algorithm(const std::string& name, NloptAlgorithm* algorithm) {
   return false;
 }
 
-bool NloptOptions::IsValid(std::string* why) const {
+bool NloptOptions::validate(std::string* why) const {
   auto fail = [why](const std::string& m) {
     if (why) *why = m;
     return false;
@@ -48,7 +48,7 @@ bool NloptOptions::IsValid(std::string* why) const {
   return true;
 }
 
-std::string NloptSummary::BriefReport() const {
+std::string NloptSummary::brief_report() const {
   std::ostringstream s;
   s << "nlopt " << algorithm << ": " << to_string(status) << " (" << nlopt_result << "), f = "
     << objective << ", max violation " << max_constraint_violation << ", " << evaluations
@@ -56,7 +56,7 @@ std::string NloptSummary::BriefReport() const {
   return s.str();
 }
 
-std::string NloptSummary::FullReport() const {
+std::string NloptSummary::full_report() const {
   std::ostringstream s;
   s << "NLopt summary\n"
     << "  algorithm:            " << algorithm << "\n"

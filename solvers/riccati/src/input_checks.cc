@@ -30,7 +30,7 @@ void check_symmetric(const Eigen::MatrixXd& M, const char* name, double toleranc
 void check_problem(const Eigen::MatrixXd& A, const Eigen::MatrixXd& B, const Eigen::MatrixXd& Q,
                    const Eigen::MatrixXd& R, const CareOptions& options) {
   std::string why;
-  const bool options_valid = options.IsValid(&why);  // fills `why` before it is used
+  const bool options_valid = options.validate(&why);  // fills `why` before it is used
   require(options_valid, "invalid options: " + why);
   const Eigen::Index n = A.rows();
   require(n > 0 && A.cols() == n, "A must be square and non-empty, is " + shape(A));

@@ -36,7 +36,7 @@ std::string sb02od_failure(int info) {
 
 }  // namespace
 
-bool CareOptions::IsValid(std::string* why) const {
+bool CareOptions::validate(std::string* why) const {
   auto fail = [why](const std::string& message) {
     if (why) *why = message;
     return false;
@@ -49,7 +49,7 @@ bool CareOptions::IsValid(std::string* why) const {
   return true;
 }
 
-std::string CareResult::BriefReport() const {
+std::string CareResult::brief_report() const {
   std::ostringstream s;
   s << "CARE " << to_string(status) << ": relative residual " << relative_residual;
   if (closed_loop_eigenvalues.size() > 0) {

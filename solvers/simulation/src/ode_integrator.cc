@@ -101,7 +101,7 @@ OdeResult invalid(const std::string& message) {
 std::string check_input(const OdeRhs& rhs, double t0, const Eigen::VectorXd& x0,
                         const std::vector<double>& output_times, const OdeOptions& options) {
   std::string why;
-  if (!options.IsValid(&why)) return "invalid options: " + why;
+  if (!options.validate(&why)) return "invalid options: " + why;
   if (!rhs) return "the right-hand side is empty";
   if (x0.size() == 0) return "the initial state is empty";
   if (!x0.allFinite()) return "the initial state contains NaN or Inf";
@@ -124,7 +124,7 @@ std::string check_input(const OdeRhs& rhs, double t0, const Eigen::VectorXd& x0,
 
 }  // namespace
 
-bool OdeOptions::IsValid(std::string* why) const {
+bool OdeOptions::validate(std::string* why) const {
   auto fail = [why](const std::string& message) {
     if (why) *why = message;
     return false;
@@ -138,7 +138,7 @@ bool OdeOptions::IsValid(std::string* why) const {
   return true;
 }
 
-std::string OdeResult::BriefReport() const {
+std::string OdeResult::brief_report() const {
   std::ostringstream s;
   s << "ODE " << to_string(status) << ": " << steps << " steps, " << rhs_evaluations
     << " f evaluations";

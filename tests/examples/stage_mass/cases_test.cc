@@ -82,7 +82,7 @@ TEST_CASE("another NLopt algorithm is selectable (augmented Lagrangian, MMA insi
   o.nlopt.feasibility_tolerance = 1e-8;
   o.nlopt.max_evaluations = 5000;
   const DesignReport d = run_design(default_designs()[0], o);
-  INFO(d.message << " / " << d.nlopt.full.FullReport());
+  INFO(d.message << " / " << d.nlopt.full.full_report());
   CHECK(d.nlopt.full.algorithm == "auglag_mma");
   REQUIRE(d.nlopt.solution.lambda.size() == 2);
   CHECK(d.nlopt.solution.lambda[0] == Approx(0.20373897).margin(1e-5));

@@ -13,7 +13,7 @@ TEST_CASE("two stages, beta2 = 1.5 and 1.75: interior optima") {
   for (const Expected& e : {Expected{1.5, 0.20373897, 0.04992768, 0.01017221},
                             Expected{1.75, 0.42612142, 0.04969393, 0.02117565}}) {
     const LagrangeResult r = solve_lagrange(stage_mass_test::two_stage(e.beta2));
-    INFO("beta2 = " << e.beta2 << ": " << r.solution.BriefReport());
+    INFO("beta2 = " << e.beta2 << ": " << r.solution.brief_report());
     REQUIRE(r.solution.status == Status::kConverged);
     CHECK(r.interior.feasible);
     CHECK(r.solution.active_bounds.empty());
@@ -26,7 +26,7 @@ TEST_CASE("two stages, beta2 = 1.5 and 1.75: interior optima") {
 
 TEST_CASE("three stages: the interior point is infeasible and stage 0 vanishes") {
   const LagrangeResult r = solve_lagrange(stage_mass_test::three_stage());
-  INFO(r.solution.BriefReport());
+  INFO(r.solution.brief_report());
   CHECK_FALSE(r.interior.feasible);
   CHECK(r.interior.lambda[0] > 1);
   REQUIRE(r.solution.status == Status::kConverged);

@@ -26,7 +26,7 @@ TEST_CASE("two-stage sweeps refine to the Lagrange optimum") {
   for (double beta2 : {1.5, 1.75}) {
     const StagingProblem p = stage_mass_test::two_stage(beta2);
     const SweepResult s = solve_sweep(p);
-    INFO("beta2 = " << beta2 << ": " << s.solution.BriefReport());
+    INFO("beta2 = " << beta2 << ": " << s.solution.brief_report());
     REQUIRE(s.solution.status == Status::kConverged);
     REQUIRE(s.levels.size() == 1);
     CHECK(s.levels[0].samples.size() == 201);
@@ -45,7 +45,7 @@ TEST_CASE("two-stage sweeps refine to the Lagrange optimum") {
 TEST_CASE("three-stage sweep detects the active bound and solves the reduced problem") {
   const StagingProblem p = stage_mass_test::three_stage();
   const SweepResult s = solve_sweep(p);
-  INFO(s.solution.BriefReport());
+  INFO(s.solution.brief_report());
   REQUIRE(s.solution.status == Status::kConverged);
   REQUIRE(s.levels.size() == 2);
   // Level 0: the stationary point wants λ_0 > 1; the constrained grid

@@ -108,6 +108,9 @@ TEST_CASE("direct: NaN from the dynamics gives kNanDetected") {
   const DirectResult r = solve_direct(ocp, nullptr, options);
   INFO(r.summary.full_report());
   CHECK(r.status == Status::kNanDetected);
+  // The message names the phase, the point and the function.
+  CHECK_THAT(r.summary.message,
+             Catch::Contains("(first at phase 0 point 0 (node, tau = 0, t = 0 s): dynamics not finite)"));
 }
 
 TEST_CASE("direct: invalid options and guesses give kInvalidInput with a message") {

@@ -45,7 +45,7 @@ NloptProblem disc() {
 
 TEST_CASE("SLSQP solves an equality-constrained quadratic") {
   const auto r = libopt::nlopt_minimize(projected_point(), Eigen::Vector2d(3, 3));
-  INFO(r.summary.FullReport());
+  INFO(r.summary.full_report());
   CHECK(r.summary.status == Status::kConverged);
   CHECK(r.summary.usable());
   CHECK(r.x[0] == Approx(0).margin(1e-10));
@@ -66,7 +66,7 @@ TEST_CASE("the augmented Lagrangian (L-BFGS and MMA inside) solves the same prob
   auto p = projected_point();
   p.equalities[0].tolerance = 1e-10;
   const auto r = libopt::nlopt_minimize(p, Eigen::Vector2d(3, 3), o);
-  INFO(r.summary.FullReport());
+  INFO(r.summary.full_report());
   CHECK(r.summary.status == Status::kConverged);
   CHECK(r.x[0] == Approx(0).margin(1e-5));
   CHECK(r.x[1] == Approx(1).margin(1e-5));
@@ -100,7 +100,7 @@ TEST_CASE("inequality constraints with SLSQP and MMA") {
     p.lower = Eigen::Vector2d(-3, -3);
     p.upper = Eigen::Vector2d(3, 3);
     const auto r = libopt::nlopt_minimize(p, Eigen::Vector2d(0.1, 0.2), o);
-    INFO(libopt::to_string(a) << ": " << r.summary.FullReport());
+    INFO(libopt::to_string(a) << ": " << r.summary.full_report());
     CHECK(r.summary.status == Status::kConverged);
     CHECK(r.x[0] == Approx(1).margin(1e-6));
     CHECK(r.x[1] == Approx(1).margin(1e-6));
@@ -121,7 +121,7 @@ TEST_CASE("invalid options and problems give kInvalidInput with the reason") {
   NloptOptions o;
   o.max_evaluations = 0;
   std::string why;
-  CHECK_FALSE(o.IsValid(&why));
+  CHECK_FALSE(o.validate(&why));
   CHECK(why == "max_evaluations must be at least 1");
   auto r = libopt::nlopt_minimize(projected_point(), Eigen::Vector2d(0, 0), o);
   CHECK(r.summary.status == Status::kInvalidInput);
@@ -129,7 +129,7 @@ TEST_CASE("invalid options and problems give kInvalidInput with the reason") {
 
   NloptOptions none;
   none.ftol_rel = none.xtol_rel = 0;
-  CHECK_FALSE(none.IsValid(&why));
+  CHECK_FALSE(none.validate(&why));
   CHECK(why == "set at least one of ftol_rel, ftol_abs, xtol_rel, xtol_abs above 0");
 
   NloptOptions mma;
@@ -188,7 +188,7 @@ TEST_CASE("contradictory constraints are not reported as converged") {
                             return x[0] + x[1] - 2;
                           }});
   const auto r = libopt::nlopt_minimize(p, Eigen::Vector2d(3, 3));
-  INFO(r.summary.FullReport());
+  INFO(r.summary.full_report());
   CHECK_FALSE(r.summary.usable());
 }
 

@@ -69,7 +69,7 @@ TEST_CASE("badly scaled MIMO problem has a small Riccati residual") {
   CHECK(Eigen::SelfAdjointEigenSolver<MatrixXd>(result.S).eigenvalues().minCoeff() > 0);
   // The gain reproduces K = R⁻¹BᵀS.
   CHECK((result.K - B.transpose() * result.S).norm() < 1e-12 * result.K.norm());
-  CHECK_THAT(result.BriefReport(), StartsWith("CARE converged"));
+  CHECK_THAT(result.brief_report(), StartsWith("CARE converged"));
   // Forming G = BR⁻¹Bᵀ explicitly (the Schur method on the Hamiltonian
   // matrix, SLICOT SB02MD) left 4.6e-11 here; the pencil method reaches round-off.
 }

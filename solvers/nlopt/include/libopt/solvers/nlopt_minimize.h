@@ -61,7 +61,7 @@ struct NloptOptions {
   LogCallback log;               // one kDebug line per objective evaluation
 
   // True if every option is in range; otherwise fills `why` (if given).
-  bool IsValid(std::string* why = nullptr) const;
+  bool validate(std::string* why = nullptr) const;
 };
 
 struct NloptSummary {
@@ -81,8 +81,8 @@ struct NloptSummary {
   double solve_time_s = 0;
 
   bool usable() const { return status == Status::kConverged; }
-  std::string BriefReport() const;
-  std::string FullReport() const;
+  std::string brief_report() const;
+  std::string full_report() const;
 };
 
 struct NloptResult {

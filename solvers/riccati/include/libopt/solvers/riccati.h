@@ -36,7 +36,7 @@ struct CareOptions {
   // the solution is reported as kUnverified.
   double max_relative_residual = 1e-8;
   // True if every option is in range; otherwise fills `why` (if given).
-  bool IsValid(std::string* why = nullptr) const;
+  bool validate(std::string* why = nullptr) const;
 };
 
 struct CareResult {
@@ -51,7 +51,7 @@ struct CareResult {
 
   bool usable() const { return status == Status::kConverged; }
   // One line: status, residual, slowest closed-loop pole.
-  std::string BriefReport() const;
+  std::string brief_report() const;
 };
 
 // Solves the LQR problem (A n×n, B n×m, Q n×n, R m×m). Thread-safe.

@@ -37,7 +37,7 @@ struct OdeOptions {
   std::vector<double> discontinuities;
 
   // True if every option is in range; otherwise fills `why` (if given).
-  bool IsValid(std::string* why = nullptr) const;
+  bool validate(std::string* why = nullptr) const;
 };
 
 struct OdeResult {
@@ -49,7 +49,7 @@ struct OdeResult {
   long rhs_evaluations = 0;               // calls of f (including Jacobian differencing)
 
   // One line: status, steps, last time reached.
-  std::string BriefReport() const;
+  std::string brief_report() const;
 };
 
 // Integrates from (t0, x0) and returns x at every output time. output_times

@@ -84,7 +84,7 @@ struct StagingSolution {
 
   bool usable() const { return status == Status::kConverged; }
   // One line: status, λ, λ_T, active bounds.
-  std::string BriefReport() const;
+  std::string brief_report() const;
 };
 
 }  // namespace stage_mass

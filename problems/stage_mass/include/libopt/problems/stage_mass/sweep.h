@@ -28,7 +28,7 @@ struct SweepOptions {
   double alpha_max = 1e3;
   int max_stages = 5;              // refinement cost grows like 50^(N−1)
 
-  bool IsValid(std::string* why = nullptr) const;
+  bool validate(std::string* why = nullptr) const;
 };
 
 struct SweepSample {
