@@ -346,7 +346,7 @@ SolveResult solve(const OcpProblem& problem, const SolveOptions& options, const 
   if (!run.say("guess", user_guess ? "the caller's guess" : "the default guess (minimum-change event states)"))
     return fail(Status::kUserAbort, "cancelled by the progress callback");
 
-  Attempts a{problem, run, &r, false, Status::kSolverFailure, {}};
+  Attempts a{problem, run, &r, false, Status::kSolverFailure, {}, {}, {}};
   run_strategy(stated, guess, a);
   r.arcs = a.arcs;
   if (run.cancelled()) return fail(Status::kUserAbort, "cancelled by the progress callback");
