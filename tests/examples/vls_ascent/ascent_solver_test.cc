@@ -76,9 +76,12 @@ TEST_CASE("vls-4stage with its coast: maximum final mass, verified") {
   const AscentResult r = vls_ascent::solve_ascent(vls::named_configuration("vls-4stage"), {});
   require_verified(r);
   const double coast = r.trajectory.event_times(4) - r.trajectory.event_times(3);
-  CHECK(coast > 60.0);  // a long coast to apogee before stage-4 ignition
-  CHECK(final_mass(r) > 427.0);  // a positive margin over the satellite
-  CHECK(final_mass(r) < 427.0 + 835.0);
+  // The verified optimum (collocation at defect 1e-6; the 3-D model due
+  // east gives the same 485.0749 kg): a 427.7 s coast to apogee before
+  // stage-4 ignition and a 58.07 kg margin over the 427 kg satellite.
+  CHECK(coast == Approx(427.6631).epsilon(1e-5));
+  CHECK(final_mass(r) == Approx(485.074895).epsilon(1e-7));
+  CHECK(final_time(r) == Approx(677.65543).epsilon(1e-7));
 }
 
 TEST_CASE("nominal-3stage and vls-4stage without coast are diagnosed unreachable with evidence") {
