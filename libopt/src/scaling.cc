@@ -2,10 +2,42 @@
 
 namespace libopt {
 
+namespace {
+thread_local const Eigen::VectorXd* g_parameter_override = nullptr;
+}  // namespace
+
+ParameterOverride::ParameterOverride(const Eigen::VectorXd* parameters)
+    : previous_(g_parameter_override) {
+  g_parameter_override = parameters;
+}
+
+ParameterOverride::~ParameterOverride() { g_parameter_override = previous_; }
+
+const Eigen::VectorXd& ParameterOverride::active(const Eigen::VectorXd& statement) {
+  const Eigen::VectorXd* o = g_parameter_override;
+  return o && o->size() == statement.size() ? *o : statement;
+}
+
+Eigen::VectorXd parameters_with_free(const OcpProblem& problem,
+                                     const Eigen::Ref<const Eigen::VectorXd>& free_scaled) {
+  Eigen::VectorXd p = problem.parameters();
+  const std::vector<int> free = problem.free_parameters();
+  for (size_t j = 0; j < free.size(); ++j)
+    p(free[j]) = problem.parameter(free[j]).scale * free_scaled(static_cast<Eigen::Index>(j));
+  return p;
+}
+
+Eigen::VectorXd parameter_column_scale(const OcpProblem& problem) {
+  Eigen::VectorXd s = Eigen::VectorXd::Ones(problem.num_parameters());
+  for (int i : problem.free_parameters()) s(i) = problem.parameter(i).scale;
+  return s;
+}
+
 ScaledPhase::ScaledPhase(const OcpProblem& problem, int phase)
     : model_(&problem.phase(phase)),
       D_(problem.state_scale(phase)),
       p_(problem.parameters()),
+      ps_(parameter_column_scale(problem)),
       T_(problem.time_scale()),
       J_(problem.cost_scale()),
       n_(model_->num_states()),
@@ -40,7 +72,7 @@ void ScaledPhase::evaluate(double t, const Eigen::Ref<const Eigen::VectorXd>& x,
       physical.dynamics(i) = T_ * weights->dynamics(i) / D_(i);
     physical.path_constraints = weights->path_constraints;
   }
-  model_->evaluate(T_ * t, xp, u, p_, order, vars, weighted ? &physical : nullptr, out);
+  model_->evaluate(T_ * t, xp, u, ParameterOverride::active(p_), order, vars, weighted ? &physical : nullptr, out);
   for (int i = 0; i < n_; ++i) out->f(i) *= T_ / D_(i);
   out->L *= T_ / J_;
   if (order == DerivativeOrder::kValue) return;
@@ -51,6 +83,7 @@ void ScaledPhase::evaluate(double t, const Eigen::Ref<const Eigen::VectorXd>& x,
   if (vars == PhaseVariables::kAll) {
     c.head(n_) = D_;
     c(n_ + m_) = T_;
+    c.tail(ps_.size()) = ps_;
   }
   for (int j = 0; j < nv; ++j) {
     for (int i = 0; i < n_; ++i) out->df(i, j) *= T_ / D_(i) * c(j);
@@ -67,6 +100,7 @@ ScaledEvent::ScaledEvent(const OcpProblem& problem, int event)
     : model_(&problem.event(event)),
       C_(problem.constraint_scale(event)),
       p_(problem.parameters()),
+      ps_(parameter_column_scale(problem)),
       T_(problem.time_scale()),
       J_(problem.cost_scale()),
       nc_(model_->num_constraints()) {
@@ -80,7 +114,8 @@ void ScaledEvent::evaluate(double t, const Eigen::Ref<const Eigen::VectorXd>& x_
                            EventEvaluation* out) const {
   Eigen::VectorXd nu_physical;
   if (nu) nu_physical = nu->cwiseQuotient(C_);
-  model_->evaluate(T_ * t, x_minus.cwiseProduct(Dm_), x_plus.cwiseProduct(Dp_), p_, order,
+  model_->evaluate(T_ * t, x_minus.cwiseProduct(Dm_), x_plus.cwiseProduct(Dp_),
+                   ParameterOverride::active(p_), order,
                    cost_weight / J_, nu ? &nu_physical : nullptr, out);
   out->psi = out->psi.cwiseQuotient(C_);
   out->phi /= J_;
@@ -90,6 +125,7 @@ void ScaledEvent::evaluate(double t, const Eigen::Ref<const Eigen::VectorXd>& x_
   c(0) = T_;
   c.segment(1, nm) = Dm_;
   c.segment(1 + nm, npl) = Dp_;
+  c.tail(ps_.size()) = ps_;
   out->dpsi = C_.cwiseInverse().asDiagonal() * out->dpsi * c.asDiagonal();
   out->dphi = (out->dphi * c.asDiagonal()) / J_;
   if (order == DerivativeOrder::kSecond) {

@@ -157,6 +157,19 @@ void fill_result(const OcpProblem& problem, const Transcription& nlp, const Ipop
   for (int e = 0; e <= N; ++e)
     result->nu_physical[e] = J * nu[e].cwiseQuotient(problem.constraint_scale(e));
   result->summary.objective = J * run.objective;
+  const int nq = nlp.num_free_parameters();
+  const std::vector<int> free = problem.free_parameters();
+  result->free_parameters.resize(nq);
+  result->free_parameter_bound_multipliers.resize(nq);
+  for (int j = 0; j < nq; ++j) {
+    const int v = nlp.parameter_variable(j);
+    const double s = problem.parameter(free[j]).scale;
+    result->free_parameters(j) = s * x[v];
+    // Ipopt's stationarity: ∇J̃ − z_L + z_U + ... = 0 per scaled variable.
+    const double zl = run.z_lower.size() ? run.z_lower(v) : 0.0;
+    const double zu = run.z_upper.size() ? run.z_upper(v) : 0.0;
+    result->free_parameter_bound_multipliers(j) = J * (zu - zl) / s;
+  }
 }
 
 void count_evaluations(const IpoptRun& run, DirectSummary* sum) {
@@ -317,7 +330,9 @@ MpbvpSolution to_indirect_guess(const IndirectMpbvp& indirect, const DirectResul
       throw std::invalid_argument("to_indirect_guess: phase " + std::to_string(k) +
                                   " of the direct result does not fit the problem");
     s.phases[k].tau = p.tau;
-    s.phases[k].y.resize(2 * n, p.tau.size());
+    // y = (x̃, λ̃_p, λ̃); the parameter costates start at 0 (their
+    // equations are linear in them: Newton settles them in one step).
+    s.phases[k].y.setZero(indirect.dimension(k), p.tau.size());
     for (Eigen::Index i = 0; i < p.tau.size(); ++i) {
       s.phases[k].y.col(i).head(n) = p.x.col(i).cwiseQuotient(sp.state_scale());
       s.phases[k].y.col(i).tail(n) = sp.scaled_costate(p.lambda.col(i));
@@ -333,6 +348,14 @@ MpbvpSolution to_indirect_guess(const IndirectMpbvp& indirect, const DirectResul
                                   " multipliers do not fit the problem");
     s.parameters.segment(indirect.multiplier_offset(e), nc) = direct.nu[e];
   }
+  const std::vector<int> free = problem.free_parameters();
+  if (direct.free_parameters.size() != static_cast<Eigen::Index>(free.size()))
+    throw std::invalid_argument("to_indirect_guess: the direct result has " +
+                                std::to_string(direct.free_parameters.size()) + " free parameters, the problem " +
+                                std::to_string(free.size()));
+  for (size_t j = 0; j < free.size(); ++j)
+    s.parameters(indirect.free_parameter_index(static_cast<int>(j))) =
+        direct.free_parameters(static_cast<Eigen::Index>(j)) / problem.parameter(free[j]).scale;
   const std::string why = s.check_shape(indirect);
   if (!why.empty()) throw std::invalid_argument("to_indirect_guess: " + why);
   return s;

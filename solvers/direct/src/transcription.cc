@@ -76,6 +76,13 @@ Transcription::Transcription(const OcpProblem& problem, std::vector<Eigen::Vecto
     events_.emplace_back(problem, e);
     if (problem.event_time(e).free) time_var_[e] = nv++;
   }
+  // Then the free parameters: every point and event depends on them.
+  free_ = problem.free_parameters();
+  param_scale_.resize(static_cast<Eigen::Index>(free_.size()));
+  for (size_t j = 0; j < free_.size(); ++j) {
+    param_var_.push_back(nv++);
+    param_scale_(static_cast<Eigen::Index>(j)) = problem.parameter(free_[j]).scale;
+  }
   for (int k = 0; k < N; ++k) {
     phases_[k].t0 = time_var_[k];
     phases_[k].t1 = time_var_[k + 1];
@@ -103,6 +110,7 @@ Transcription::Transcription(const OcpProblem& problem, std::vector<Eigen::Vecto
         for (int c = 0; c < ph.nz; ++c) cols.push_back(state_index(k, p) + c);
       if (ph.t0 >= 0) cols.push_back(ph.t0);
       if (ph.t1 >= 0) cols.push_back(ph.t1);
+      for (int v : param_var_) cols.push_back(v);
       add_block(row, 2 * ph.n, cols);
       row += 2 * ph.n;
     }
@@ -169,6 +177,7 @@ std::vector<int> Transcription::point_locals(int k, int i) const {
   for (int c = 0; c < ph.nz; ++c) loc.push_back(state_index(k, i) + c);
   if (ph.t0 >= 0) loc.push_back(ph.t0);
   if (ph.t1 >= 0) loc.push_back(ph.t1);
+  for (int v : param_var_) loc.push_back(v);
   return loc;
 }
 
@@ -182,7 +191,14 @@ std::vector<int> Transcription::event_locals(int e) const {
   if (e < num_phases()) {
     for (int c = 0; c < phases_[e].n; ++c) loc.push_back(state_index(e, 0) + c);
   }
+  for (int v : param_var_) loc.push_back(v);
   return loc;
+}
+
+Eigen::VectorXd Transcription::parameters(const double* x) const {
+  Eigen::VectorXd q(static_cast<Eigen::Index>(free_.size()));
+  for (size_t j = 0; j < free_.size(); ++j) q(static_cast<Eigen::Index>(j)) = x[param_var_[j]];
+  return parameters_with_free(*problem_, q);
 }
 
 double Transcription::scaled_event_time(const double* x, int e) const {
@@ -245,6 +261,11 @@ void Transcription::bounds(double* x_l, double* x_u, double* g_l, double* g_u) c
     x_l[time_var_[e]] = finite_or_big(problem_->event_time(e).lower / T);
     x_u[time_var_[e]] = finite_or_big(problem_->event_time(e).upper / T);
   }
+  for (size_t j = 0; j < free_.size(); ++j) {
+    const ParameterSpec& spec = problem_->parameter(free_[j]);
+    x_l[param_var_[j]] = finite_or_big(spec.lower / spec.scale);
+    x_u[param_var_[j]] = finite_or_big(spec.upper / spec.scale);
+  }
   for (int i = 0; i < ncon_; ++i) g_l[i] = g_u[i] = 0.0;
   for (int k = 0; k < num_phases(); ++k) {
     const Phase& ph = phases_[k];
@@ -260,6 +281,8 @@ bool Transcription::evaluate_first(const double* x, Workspace* ws) const {
   ws->events.resize(N + 1);
   ws->x_minus.resize(N + 1);
   ws->x_plus.resize(N + 1);
+  const Eigen::VectorXd p = parameters(x);
+  const ParameterOverride guard(&p);
   bool finite = true;
   for (int k = 0; k < N && finite; ++k) {
     const Phase& ph = phases_[k];
@@ -315,6 +338,7 @@ bool Transcription::objective_gradient(const double* x, Workspace* ws, double* g
     if (time_var_[e] >= 0) grad[loc[c++]] += d(0);
     const int nm = e > 0 ? phases_[e - 1].n : 0, np = e < num_phases() ? phases_[e].n : 0;
     for (int i = 0; i < nm + np; ++i) grad[loc[c++]] += d(1 + i);
+    for (size_t j = 0; j < free_.size(); ++j) grad[param_var_[j]] += d(1 + nm + np + free_[j]);
   }
   for (int k = 0; k < num_phases(); ++k) {
     const Phase& ph = phases_[k];
@@ -329,6 +353,8 @@ bool Transcription::objective_gradient(const double* x, Workspace* ws, double* g
       for (int c = 0; c < ph.nz; ++c) grad[state_index(k, i) + c] += h * q * ev.dL(c);
       if (ph.t0 >= 0) grad[ph.t0] += q * (-ev.L + h * (1.0 - tau) * Lt);
       if (ph.t1 >= 0) grad[ph.t1] += q * (ev.L + h * tau * Lt);
+      for (size_t j = 0; j < free_.size(); ++j)
+        grad[param_var_[j]] += h * q * ev.dL(ph.nz + 1 + free_[j]);
     }
   }
   return true;
@@ -379,7 +405,8 @@ bool Transcription::jacobian_values(const double* x, Workspace* ws, double* valu
     const double h = tb - ta;
     const int n = ph.n, nz = ph.nz;
     const int nt = (ph.t0 >= 0) + (ph.t1 >= 0);
-    const int L = 3 * nz + nt;
+    const int nq = num_free_parameters();
+    const int L = 3 * nz + nt + nq;
     Eigen::MatrixXd& block = ws->block;
     block.resize(2 * n, L);
     for (int j = 0; j + 1 < num_nodes(k); ++j) {
@@ -408,6 +435,8 @@ bool Transcription::jacobian_values(const double* x, Workspace* ws, double* valu
           int c = 3 * nz;
           if (ph.t0 >= 0) block.block(part * n, c++, n, 1) -= coef * (-ev.f + h * (1.0 - tau) * a);
           if (ph.t1 >= 0) block.block(part * n, c++, n, 1) -= coef * (ev.f + h * tau * a);
+          for (int q = 0; q < nq; ++q)
+            block.block(part * n, c++, n, 1) -= coef * h * ev.df.col(nz + 1 + free_[q]);
         }
       }
       double* out = values + ph.jac_defect + j * 2 * n * L;
@@ -415,7 +444,7 @@ bool Transcription::jacobian_values(const double* x, Workspace* ws, double* valu
         for (int c = 0; c < L; ++c) out[r * L + c] = block(r, c);
     }
     if (ph.ng > 0) {
-      const int Lp = nz + nt;
+      const int Lp = nz + nt + nq;
       for (int i = 0; i < num_points(k); ++i) {
         const PhaseEvaluation& ev = ws->points[k][i];
         const double tau = ph.tau_points(i);
@@ -425,6 +454,7 @@ bool Transcription::jacobian_values(const double* x, Workspace* ws, double* valu
           for (; c < nz; ++c) out[r * Lp + c] = ev.dg(r, c);
           if (ph.t0 >= 0) out[r * Lp + c++] = (1.0 - tau) * ev.dg(r, nz);
           if (ph.t1 >= 0) out[r * Lp + c++] = tau * ev.dg(r, nz);
+          for (int q = 0; q < nq; ++q) out[r * Lp + c++] = ev.dg(r, nz + 1 + free_[q]);
         }
       }
     }
@@ -439,12 +469,14 @@ bool Transcription::jacobian_values(const double* x, Workspace* ws, double* valu
     const int nc = events_[e].num_constraints();
     const int nm = e > 0 ? phases_[e - 1].n : 0, np = e < num_phases() ? phases_[e].n : 0;
     const bool free = time_var_[e] >= 0;
-    const int L = free + nm + np;
+    const int nq = num_free_parameters();
+    const int L = free + nm + np + nq;
     double* out = values + jac_event_[e];
     for (int r = 0; r < nc; ++r) {
       int c = 0;
       if (free) out[r * L + c++] = d(r, 0);
       for (int i = 0; i < nm + np; ++i) out[r * L + c++] = d(r, 1 + i);
+      for (int q = 0; q < nq; ++q) out[r * L + c++] = d(r, 1 + nm + np + free_[q]);
     }
   }
   return true;
@@ -467,6 +499,9 @@ bool Transcription::hessian_values(const double* x, double obj_factor, const dou
   };
   PhaseEvaluation& ev = sc.point;
   PhaseWeights& w = sc.weights;
+  const Eigen::VectorXd p = parameters(x);
+  const ParameterOverride guard(&p);
+  const int nq = num_free_parameters(), np_all = static_cast<int>(p.size());
   for (int k = 0; k < num_phases(); ++k) {
     const Phase& ph = phases_[k];
     double ta, tb;
@@ -515,32 +550,37 @@ bool Transcription::hessian_values(const double* x, double obj_factor, const dou
       ph.sp.evaluate(t, xs, u, DerivativeOrder::kSecond, PhaseVariables::kAll, &w, &ev);
       if (!ev.finite) return false;
       const int nt = (ph.t0 >= 0) + (ph.t1 >= 0);
-      if (nt == 0) {
+      if (nt == 0 && nq == 0) {
         scatter(ph.hess_point[i], ev.hessian.topLeftCorner(nz, nz));
         continue;
       }
-      // Ψ(z, t, h) = h s(z, t) + G(z, t); its Hessian, then mapped to the
-      // local variables (z, t̃_a, t̃_b) by t = t̃_a + τ h, h = t̃_b − t̃_a.
+      // Ψ(w, h) = h s(w) + G(w) with w = (z, t, p); its Hessian, then
+      // mapped to the local variables (z, t̃_a, t̃_b, p̃_free) by
+      // t = t̃_a + τ h, h = t̃_b − t̃_a, p_i = p̃_j (the columns are already
+      // per scaled parameter). The map is linear: no second-order term.
+      const int nw = nz + 1 + np_all;
       sc.s.noalias() = rho * ev.dL;
       sc.s.noalias() += beta.transpose() * ev.df;  // ∂s/∂(x, u, t, p)
       Eigen::MatrixXd& Psi = sc.Psi;
-      Psi.setZero(nz + 2, nz + 2);
-      Psi.topLeftCorner(nz + 1, nz + 1) = ev.hessian.topLeftCorner(nz + 1, nz + 1);
-      Psi.block(nz + 1, 0, 1, nz + 1) = sc.s.head(nz + 1);
-      Psi.block(0, nz + 1, nz + 1, 1) = sc.s.head(nz + 1).transpose();
+      Psi.setZero(nw + 1, nw + 1);
+      Psi.topLeftCorner(nw, nw) = ev.hessian.topLeftCorner(nw, nw);
+      Psi.block(nw, 0, 1, nw) = sc.s.head(nw);
+      Psi.block(0, nw, nw, 1) = sc.s.head(nw).transpose();
       Eigen::MatrixXd& E = sc.E;
-      E.setZero(nz + 2, nz + nt);
+      E.setZero(nw + 1, nz + nt + nq);
       E.topLeftCorner(nz, nz).setIdentity();
       int c = nz;
       if (ph.t0 >= 0) {
         E(nz, c) = 1.0 - tau;
-        E(nz + 1, c) = -1.0;
+        E(nw, c) = -1.0;
         ++c;
       }
       if (ph.t1 >= 0) {
         E(nz, c) = tau;
-        E(nz + 1, c) = 1.0;
+        E(nw, c) = 1.0;
+        ++c;
       }
+      for (int q = 0; q < nq; ++q) E(nz + 1 + free_[q], c++) = 1.0;
       sc.PsiE.noalias() = Psi * E;
       sc.local.noalias() = E.transpose() * sc.PsiE;
       scatter(ph.hess_point[i], sc.local);
@@ -559,7 +599,19 @@ bool Transcription::hessian_values(const double* x, double obj_factor, const dou
     const bool free = time_var_[e] >= 0;
     const int nx = static_cast<int>(sc.x_minus[e].size() + sc.x_plus[e].size());
     const int off = free ? 0 : 1;
-    scatter(hess_event_[e], ee.hessian.block(off, off, nx + free, nx + free));
+    if (nq == 0) {
+      scatter(hess_event_[e], ee.hessian.block(off, off, nx + free, nx + free));
+      continue;
+    }
+    // The local variables (t̃ if free, x̃⁻, x̃⁺, p̃_free) among v = (t̃, x̃⁻, x̃⁺, p).
+    std::vector<int> pick;
+    for (int a = off; a < 1 + nx; ++a) pick.push_back(a);
+    for (int q = 0; q < nq; ++q) pick.push_back(1 + nx + free_[q]);
+    const int nl = static_cast<int>(pick.size());
+    sc.local.resize(nl, nl);
+    for (int a = 0; a < nl; ++a)
+      for (int b = 0; b < nl; ++b) sc.local(a, b) = ee.hessian(pick[a], pick[b]);
+    scatter(hess_event_[e], sc.local);
   }
   return true;
 }
@@ -612,6 +664,8 @@ void Transcription::interpolate(int k, const double* x, double tau, Eigen::Vecto
 std::vector<Eigen::VectorXd> Transcription::error_estimate(const double* x, double* max) const {
   std::vector<Eigen::VectorXd> out(num_phases());
   *max = 0.0;
+  const Eigen::VectorXd p = parameters(x);
+  const ParameterOverride guard(&p);
   for (int k = 0; k < num_phases(); ++k) {
     const Phase& ph = phases_[k];
     double ta, tb;
@@ -646,6 +700,14 @@ Eigen::VectorXd Transcription::initial_point(const std::vector<StateGuess>* gues
   const double T = problem_->time_scale();
   for (int e = 0; e <= N; ++e)
     if (time_var_[e] >= 0) z(time_var_[e]) = problem_->event_time(e).value / T;
+  // Free parameters from the statement's values (a guess's values reach
+  // the statement through OcpProblem::set_parameter_value), inside the bounds.
+  for (size_t j = 0; j < free_.size(); ++j) {
+    const ParameterSpec& spec = problem_->parameter(free_[j]);
+    z(param_var_[j]) = clamp_into(spec.value, spec.lower, spec.upper) / spec.scale;
+  }
+  const Eigen::VectorXd p = parameters(z.data());
+  const ParameterOverride guard(&p);
   if (guess && static_cast<int>(guess->size()) != N)
     throw std::invalid_argument("solve_direct: " + std::to_string(guess->size()) +
                                 " state guesses for " + std::to_string(N) + " phases");
@@ -739,6 +801,9 @@ Eigen::VectorXd Transcription::interpolate_from(const Transcription& other,
   Eigen::VectorXd z = Eigen::VectorXd::Zero(nvar_);
   for (int e = 0; e <= num_phases(); ++e)
     if (time_var_[e] >= 0) z(time_var_[e]) = x(other.time_var_[e]);
+  for (size_t j = 0; j < free_.size(); ++j) z(param_var_[j]) = x(other.param_var_[j]);
+  const Eigen::VectorXd p = other.parameters(x.data());
+  const ParameterOverride guard(&p);
   for (int k = 0; k < num_phases(); ++k) {
     const Phase& ph = phases_[k];
     for (int i = 0; i < num_points(k); ++i) {
@@ -799,6 +864,10 @@ WarmStart Transcription::interpolate_multipliers(const Transcription& other,
       w.z_upper(time_var_[e]) = from.z_upper(other.time_var_[e]);
     }
   }
+  for (size_t j = 0; j < free_.size(); ++j) {
+    w.z_lower(param_var_[j]) = from.z_lower(other.param_var_[j]);
+    w.z_upper(param_var_[j]) = from.z_upper(other.param_var_[j]);
+  }
   for (int k = 0; k < num_phases(); ++k) {
     const Phase& ph = phases_[k];
     const Phase& op = other.phases_[k];
@@ -849,6 +918,8 @@ void Transcription::costates(const double* x, const double* lambda,
   const int N = num_phases();
   nu->resize(N + 1);
   std::vector<EventEvaluation> ee(N + 1);
+  const Eigen::VectorXd p = parameters(x);
+  const ParameterOverride guard(&p);
   for (int e = 0; e <= N; ++e) {
     const int nc = events_[e].num_constraints();
     (*nu)[e] = Eigen::Map<const Eigen::VectorXd>(lambda + event_row_[e], nc);

@@ -68,6 +68,12 @@ class Transcription {
   int state_index(int k, int i) const { return phases_[k].offset + i * phases_[k].nz; }
   int control_index(int k, int i) const { return state_index(k, i) + phases_[k].n; }
   int time_variable(int e) const { return time_var_[e]; }  // −1: fixed
+  // Free static parameters: variable of the j-th free parameter (scaled
+  // p̃ = p / ParameterSpec::scale, in OcpProblem::free_parameters() order).
+  int num_free_parameters() const { return static_cast<int>(free_.size()); }
+  int parameter_variable(int j) const { return param_var_[j]; }
+  // All the statement's parameters (physical) at the iterate x.
+  Eigen::VectorXd parameters(const double* x) const;
   int simpson_row(int k, int j) const { return phases_[k].defect_row + 2 * j * phases_[k].n; }
   int hermite_row(int k, int j) const { return simpson_row(k, j) + phases_[k].n; }
   int path_row(int k, int i) const { return phases_[k].path_row + i * phases_[k].ng; }
@@ -124,7 +130,7 @@ class Transcription {
     std::vector<std::vector<int>> hess_point;  // per point: nonzero index per local pair
     Eigen::VectorXd lower, upper;  // of z = (x̃, u) per point
   };
-  // Variables of a point's local block (z then free end times).
+  // Variables of a point's local block (z, free end times, free parameters).
   std::vector<int> point_locals(int k, int i) const;
   std::vector<int> event_locals(int e) const;
   void phase_times(int k, const double* x, double* ta, double* tb) const;
@@ -139,6 +145,8 @@ class Transcription {
   std::vector<Phase> phases_;
   std::vector<ScaledEvent> events_;
   std::vector<int> time_var_, event_row_, jac_event_;
+  std::vector<int> free_, param_var_;  // free parameter indices, their variables
+  Eigen::VectorXd param_scale_;        // ParameterSpec::scale of each free parameter
   std::vector<std::vector<int>> hess_event_;
   int nvar_ = 0, ncon_ = 0;
   std::vector<int> jac_row_, jac_col_, hess_row_, hess_col_;

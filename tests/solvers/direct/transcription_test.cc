@@ -81,6 +81,73 @@ OcpProblem make_time_varying_problem() {
   return ocp;
 }
 
+// The same shape with static parameters in every function: p0 and p2 free
+// (p2 with a non-unit scale), p1 fixed.
+struct ParametricPhase {
+  int num_states() const { return 2; }
+  int num_controls() const { return 1; }
+  int num_path_constraints() const { return 1; }
+  template <class T>
+  void dynamics(const T& t, const Vec<T>& x, const Vec<T>& u, const Vec<T>& p, Vec<T>& dx) const {
+    using std::sin;
+    dx(0) = x(1) * (1.0 + 0.1 * t) + p(0) * p(0) * 0.3 - p(1) * x(0);
+    dx(1) = u(0) * p(2) + sin(x(1) * p(0)) - 0.2 * t * x(0);
+  }
+  template <class T>
+  T running_cost(const T& t, const Vec<T>& x, const Vec<T>& u, const Vec<T>& p) const {
+    return u(0) * u(0) * p(2) + 0.1 * x(0) * p(0) * t + 0.05 * p(0) * p(2);
+  }
+  template <class T>
+  void path_constraints(const T& t, const Vec<T>& x, const Vec<T>& u, const Vec<T>& p,
+                        Vec<T>& g) const {
+    g(0) = x(0) * p(0) + u(0) * t * p(2) - 4.0;
+  }
+};
+
+struct ParametricStart {
+  int num_constraints() const { return 2; }
+  template <class T>
+  void constraints(const T& t, const Vec<T>&, const Vec<T>& x, const Vec<T>& p, Vec<T>& psi) const {
+    psi(0) = x(0) - 0.5 * t * p(0);
+    psi(1) = x(1) * x(1) - p(2) + t * x(0);
+  }
+  template <class T>
+  T cost(const T& t, const Vec<T>&, const Vec<T>& x, const Vec<T>& p) const {
+    return p(0) * p(0) * p(2) + x(1) * t;
+  }
+};
+
+struct ParametricEnd {
+  int num_constraints() const { return 1; }
+  template <class T>
+  void constraints(const T& t, const Vec<T>& x, const Vec<T>&, const Vec<T>& p, Vec<T>& psi) const {
+    psi(0) = x(0) * x(1) * p(2) - 2.0 + 0.1 * t * p(0);
+  }
+  template <class T>
+  T cost(const T& t, const Vec<T>& x, const Vec<T>&, const Vec<T>& p) const {
+    return t * p(0) + x(0) * x(0) * p(2) * p(1);
+  }
+};
+
+OcpProblem make_parametric_problem(bool free_times) {
+  OcpProblem ocp;
+  PhaseOptions opt;
+  opt.state_scale = Eigen::Vector2d(2.0, 0.5);
+  ocp.add_phase(make_phase(ParametricPhase{}), opt);
+  ocp.set_event(0, make_event(ParametricStart{}),
+                free_times ? EventTime::free_time(0.3, -1.0, 1.0) : EventTime::fixed(0.3),
+                {"start", Eigen::Vector2d(1.5, 0.7)});
+  ocp.set_event(1, make_event(ParametricEnd{}),
+                free_times ? EventTime::free_time(2.0, 1.0, 4.0) : EventTime::fixed(2.0),
+                {"end", Eigen::VectorXd::Constant(1, 3.0)});
+  ocp.add_parameter(ParameterSpec::free("a", 0.8, -2.0, 2.0));
+  ocp.add_parameter(ParameterSpec::fixed("b", 0.4));
+  ocp.add_parameter(ParameterSpec::free("c", 1.3, 0.5, 3.0, 2.5));
+  ocp.set_time_scale(1.7);
+  ocp.set_cost_scale(2.5);
+  return ocp;
+}
+
 struct Check {
   double grad = 0.0, jac = 0.0, hess = 0.0;  // max abs errors, relative to 1 + |value|
 };
@@ -208,4 +275,32 @@ TEST_CASE("direct NLP derivatives match finite differences: path constraints, fr
   CHECK(c.grad < 1e-7);
   CHECK(c.jac < 1e-7);
   CHECK(c.hess < 1e-6);
+}
+
+TEST_CASE("direct NLP derivatives match finite differences: free static parameters") {
+  for (bool free_times : {true, false}) {
+    INFO("free times " << free_times);
+    const OcpProblem ocp = make_parametric_problem(free_times);
+    REQUIRE(ocp.validate().empty());
+    Eigen::VectorXd uneven(5);
+    uneven << 0.0, 0.1, 0.45, 0.8, 1.0;
+    const Transcription nlp(ocp, {uneven});
+    REQUIRE(nlp.num_free_parameters() == 2);
+    CHECK(nlp.parameter_variable(1) == nlp.num_variables() - 1);
+    // Bounds and start in scaled units (p̃ = p / scale).
+    const int n = nlp.num_variables(), m = nlp.num_constraints();
+    Eigen::VectorXd xl(n), xu(n), gl(m), gu(m);
+    nlp.bounds(xl.data(), xu.data(), gl.data(), gu.data());
+    CHECK(xl(nlp.parameter_variable(1)) == Approx(0.5 / 2.5));
+    CHECK(xu(nlp.parameter_variable(1)) == Approx(3.0 / 2.5));
+    const Eigen::VectorXd x0 = nlp.initial_point(nullptr);
+    CHECK(x0(nlp.parameter_variable(0)) == Approx(0.8));
+    CHECK(x0(nlp.parameter_variable(1)) == Approx(1.3 / 2.5));
+    CHECK(nlp.parameters(x0.data())(2) == Approx(1.3));
+    const Check c = check_derivatives(nlp, 4 + free_times);
+    INFO("grad " << c.grad << " jac " << c.jac << " hess " << c.hess);
+    CHECK(c.grad < 1e-7);
+    CHECK(c.jac < 1e-7);
+    CHECK(c.hess < 1e-6);
+  }
 }

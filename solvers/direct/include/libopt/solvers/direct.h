@@ -11,6 +11,9 @@
 // with Δ = Δτ (t̃_{k+1} − t̃_k); path constraints g ≤ 0 at nodes and
 // midpoints; event constraints ψ̃_e = 0 (linkage with jumps); bounds on
 // states, controls and free times; J̃ = Σ φ̃_e + Σ Simpson(L̃).
+// Free static parameters (ParameterKind::kFree) are NLP variables too,
+// p̃ = p / ParameterSpec::scale within [lower, upper] / scale, starting
+// from the statement's value; every point and event depends on them.
 // The constraint Jacobian and the Lagrangian Hessian are exact, assembled
 // from the AD per-point and per-event blocks on a sparsity pattern built
 // once per mesh.
@@ -105,6 +108,11 @@ struct DirectResult {
   Eigen::VectorXd event_times;             // s
   std::vector<Eigen::VectorXd> nu;         // ν̃ per event (scaled, as IndirectMpbvp's P)
   std::vector<Eigen::VectorXd> nu_physical;  // ν per event (physical ψ and J)
+  // Free parameters (OcpProblem::free_parameters() order), physical, and
+  // the multipliers of their bounds: ∂J/∂p at the solution is
+  // −bound_multiplier (physical J per unit p; 0 unless a bound is active).
+  Eigen::VectorXd free_parameters;
+  Eigen::VectorXd free_parameter_bound_multipliers;
   DirectSummary summary;
 };
 
