@@ -39,6 +39,9 @@ IndirectMpbvp::IndirectMpbvp(OcpProblem statement, IndirectOptions options)
     nu_offset_[e] = np;
     np += events_[e].num_constraints();
   }
+  free_ = problem.free_parameters();
+  param_offset_ = np;
+  np += static_cast<int>(free_.size());
   num_parameters_ = np;
   // Residual rows, in the order boundary() writes them.
   for (int e = 0; e <= N; ++e) {
@@ -52,6 +55,8 @@ IndirectMpbvp::IndirectMpbvp(OcpProblem statement, IndirectOptions options)
       for (int i = 0; i < problem.num_states(e); ++i)
         rows_.push_back({e, name + ": lambda+(" + problem.state_name(e, i) + ") = -dPhi/dx+"});
     if (time_index_[e] >= 0) rows_.push_back({e, name + ": Hamiltonian condition (free time)"});
+    for (int j : free_)
+      rows_.push_back({e, name + ": lambda_p-(" + problem.parameter_name(j) + ") - lambda_p+ = dPhi/dp"});
   }
   if (static_cast<int>(rows_.size()) != num_boundary_conditions()) {
     throw std::invalid_argument(
@@ -66,6 +71,11 @@ double IndirectMpbvp::scaled_event_time(int event, const Eigen::VectorXd& P) con
   return i >= 0 ? P(i) : problem_.event_time(event).value / problem_.time_scale();
 }
 
+Eigen::VectorXd IndirectMpbvp::parameters(const Eigen::VectorXd& P) const {
+  if (free_.empty()) return problem_.parameters();
+  return parameters_with_free(problem_, P.segment(param_offset_, num_free_parameters()));
+}
+
 bool IndirectMpbvp::rhs(int k, double tau, const Eigen::Ref<const Eigen::VectorXd>& y,
                         const Eigen::VectorXd& P, Eigen::VectorXd& F, Eigen::MatrixXd* dF_dy,
                         Eigen::MatrixXd* dF_dp, std::string* error) const {
@@ -78,9 +88,15 @@ bool IndirectMpbvp::rhs(int k, double tau, const Eigen::Ref<const Eigen::VectorX
   const int n = sp.num_states(), m = sp.num_controls();
   const double ta = scaled_event_time(k, P), tb = scaled_event_time(k + 1, P);
   const double dt = tb - ta, t = ta + tau * dt;
-  thread_local Eigen::VectorXd x, lambda;
+  const int q = num_free_parameters();
+  thread_local Eigen::VectorXd x, lambda, p;
   x = y.head(n);
   lambda = y.tail(n);
+  // The control solve and every evaluation below see the iterate's p.
+  if (q > 0) p = parameters(P);
+  const ParameterOverride guard(q > 0 ? &p : nullptr);
+  // Column of free parameter j in w = (x, u, t, p).
+  auto pc = [&](int j) { return n + m + 1 + free_[j]; };
 
   const ControlSolution c = solve_control(k, t, x, lambda);
   if (!c.ok) {
@@ -106,8 +122,12 @@ bool IndirectMpbvp::rhs(int k, double tau, const Eigen::Ref<const Eigen::VectorX
     for (int i = 0; i < n; ++i) v += lambda(i) * e.df(i, j);
     Hx(j) = v;
   }
-  F.resize(2 * n);
+  // H_p̃ = L_p̃ + λᵀ f_p̃ of the free parameters.
+  Eigen::RowVectorXd Hp(q);
+  for (int j = 0; j < q; ++j) Hp(j) = e.dL(pc(j)) + lambda.dot(e.df.col(pc(j)));
+  F.resize(2 * n + q);
   F.head(n) = dt * e.f;
+  F.segment(n, q) = -dt * Hp.transpose();
   F.tail(n) = -dt * Hx;
   if (!derivatives) return true;
 
@@ -118,6 +138,7 @@ bool IndirectMpbvp::rhs(int k, double tau, const Eigen::Ref<const Eigen::VectorX
   // du*/dz for z = (x, λ, t): −H_uu⁻¹ [H_ux, f_uᵀ, H_ut] on free controls.
   SmallMat Ux = SmallMat::Zero(m, n), Ul = SmallMat::Zero(m, n);
   Vec<double> Ut = Vec<double>::Zero(m);
+  Eigen::MatrixXd Up = Eigen::MatrixXd::Zero(m, q);  // du*/dp̃
   std::array<int, kMaxPhaseVariables> free{};
   int nf = 0;
   for (int i = 0; i < m; ++i)
@@ -125,14 +146,15 @@ bool IndirectMpbvp::rhs(int k, double tau, const Eigen::Ref<const Eigen::VectorX
   if (nf > 0) {
     SmallMat Huu(nf, nf);
     Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, kMaxPhaseVariables,
-                  2 * kMaxPhaseVariables + 1>
-        rhs_mat(nf, 2 * n + 1);
+                  3 * kMaxPhaseVariables + 1>
+        rhs_mat(nf, 2 * n + 1 + q);
     for (int a = 0; a < nf; ++a) {
       const int ia = n + free[a];
       for (int b = 0; b < nf; ++b) Huu(a, b) = S(ia, n + free[b]);
       rhs_mat.block(a, 0, 1, n) = S.block(ia, 0, 1, n);
       rhs_mat.block(a, n, 1, n) = fu.col(free[a]).transpose();
       rhs_mat(a, 2 * n) = S(ia, n + m);
+      for (int j = 0; j < q; ++j) rhs_mat(a, 2 * n + 1 + j) = S(ia, pc(j));
     }
     const Eigen::LLT<SmallMat> llt(Huu);
     const decltype(rhs_mat) sol = -llt.solve(rhs_mat);
@@ -140,31 +162,58 @@ bool IndirectMpbvp::rhs(int k, double tau, const Eigen::Ref<const Eigen::VectorX
       Ux.row(free[a]) = sol.block(a, 0, 1, n);
       Ul.row(free[a]) = sol.block(a, n, 1, n);
       Ut(free[a]) = sol(a, 2 * n);
+      for (int j = 0; j < q; ++j) Up(free[a], j) = sol(a, 2 * n + 1 + j);
     }
   }
   const auto Sxx = S.topLeftCorner(n, n);
   const auto Sxu = S.block(0, n, n, m);
   const auto Sxt = S.block(0, n + m, n, 1);
+  // Rows of S at the free parameters: S_px, S_pu, S_pt, S_pp (q × ...).
+  Eigen::MatrixXd Spx(q, n), Spu(q, m), Spp(q, q), fp(n, q), Sxp(n, q);
+  Eigen::VectorXd Spt(q);
+  for (int j = 0; j < q; ++j) {
+    Spx.row(j) = S.block(pc(j), 0, 1, n);
+    Spu.row(j) = S.block(pc(j), n, 1, m);
+    Spt(j) = S(pc(j), n + m);
+    for (int i = 0; i < q; ++i) Spp(j, i) = S(pc(j), pc(i));
+    fp.col(j) = e.df.col(pc(j));
+    Sxp.col(j) = S.block(0, pc(j), n, 1);
+  }
   if (dF_dy) {
-    dF_dy->resize(2 * n, 2 * n);
+    // y = (x̃ [0, n), λ̃_p [n, n+q), λ̃ [n+q, 2n+q)); nothing depends on λ̃_p.
+    const int l0 = n + q;
+    dF_dy->setZero(2 * n + q, 2 * n + q);
     dF_dy->topLeftCorner(n, n).noalias() = dt * fx;
     dF_dy->topLeftCorner(n, n).noalias() += dt * (fu * Ux);
-    dF_dy->topRightCorner(n, n).noalias() = dt * (fu * Ul);
-    dF_dy->bottomLeftCorner(n, n).noalias() = -dt * Sxx;
-    dF_dy->bottomLeftCorner(n, n).noalias() -= dt * (Sxu * Ux);
-    dF_dy->bottomRightCorner(n, n).noalias() = -dt * fx.transpose();
-    dF_dy->bottomRightCorner(n, n).noalias() -= dt * (Sxu * Ul);
+    dF_dy->block(0, l0, n, n).noalias() = dt * (fu * Ul);
+    dF_dy->block(l0, 0, n, n).noalias() = -dt * Sxx;
+    dF_dy->block(l0, 0, n, n).noalias() -= dt * (Sxu * Ux);
+    dF_dy->block(l0, l0, n, n).noalias() = -dt * fx.transpose();
+    dF_dy->block(l0, l0, n, n).noalias() -= dt * (Sxu * Ul);
+    if (q > 0) {
+      dF_dy->block(n, 0, q, n) = -dt * (Spx + Spu * Ux);
+      dF_dy->block(n, l0, q, n) = -dt * (fp.transpose() + Spu * Ul);
+    }
   }
   if (dF_dp) {
-    dF_dp->setZero(2 * n, num_parameters_);
+    dF_dp->setZero(2 * n + q, num_parameters_);
     // G = F/dt and its total time derivative G_t.
-    Eigen::Matrix<double, Eigen::Dynamic, 1, 0, 2 * kMaxPhaseVariables, 1> G(2 * n), Gt(2 * n);
+    Eigen::Matrix<double, Eigen::Dynamic, 1, 0, 3 * kMaxPhaseVariables, 1> G(2 * n + q), Gt(2 * n + q);
     G.head(n) = e.f;
+    G.segment(n, q) = -Hp.transpose();
     G.tail(n) = -Hx;
     Gt.head(n) = ft + fu * Ut;
+    Gt.segment(n, q) = -(Spt + Spu * Ut);
     Gt.tail(n) = -(Sxt + Sxu * Ut);
     if (time_index_[k] >= 0) dF_dp->col(time_index_[k]) += -G + dt * (1.0 - tau) * Gt;
     if (time_index_[k + 1] >= 0) dF_dp->col(time_index_[k + 1]) += G + dt * tau * Gt;
+    // The free parameters (total derivatives through u*).
+    for (int j = 0; j < q; ++j) {
+      const int c = param_offset_ + j;
+      dF_dp->block(0, c, n, 1) = dt * (fp.col(j) + fu * Up.col(j));
+      dF_dp->block(n, c, q, 1) = -dt * (Spp.col(j) + Spu * Up.col(j));
+      dF_dp->block(n + q, c, n, 1) = -dt * (Sxp.col(j) + Sxu * Up.col(j));
+    }
   }
   return true;
 }
@@ -172,7 +221,7 @@ bool IndirectMpbvp::rhs(int k, double tau, const Eigen::Ref<const Eigen::VectorX
 bool IndirectMpbvp::hamiltonian_at(int k, double t, const Eigen::VectorXd& x,
                                    const Eigen::VectorXd& lambda, double* H,
                                    Eigen::RowVectorXd* dH_dx, Eigen::VectorXd* f, double* dH_dt,
-                                   std::string* error) const {
+                                   Eigen::RowVectorXd* dH_dp, std::string* error) const {
   const ScaledPhase& sp = phases_[k];
   const int n = sp.num_states(), m = sp.num_controls();
   const ControlSolution c = solve_control(k, t, x, lambda);
@@ -193,6 +242,8 @@ bool IndirectMpbvp::hamiltonian_at(int k, double t, const Eigen::VectorXd& x,
   *dH_dx = Hw.head(n);
   *f = e.f;
   *dH_dt = Hw(n + m);
+  dH_dp->resize(num_free_parameters());
+  for (int j = 0; j < num_free_parameters(); ++j) (*dH_dp)(j) = Hw(n + m + 1 + free_[j]);
   return true;
 }
 
@@ -211,6 +262,9 @@ bool IndirectMpbvp::boundary(const std::vector<Eigen::VectorXd>& ya,
     }
     J->d_parameters.setZero(g.size(), num_parameters_);
   }
+  const int q = num_free_parameters(), pq = param_offset_;
+  const Eigen::VectorXd p = parameters(P);
+  const ParameterOverride guard(q > 0 ? &p : nullptr);
   int row = 0;
   for (int e = 0; e <= N; ++e) {
     const ScaledEvent& ev = events_[e];
@@ -222,6 +276,8 @@ bool IndirectMpbvp::boundary(const std::vector<Eigen::VectorXd>& ya,
     const Eigen::VectorXd xp = e < N ? Eigen::VectorXd(ya[e].head(npl)) : Eigen::VectorXd();
     const Eigen::VectorXd lp = e < N ? Eigen::VectorXd(ya[e].tail(npl)) : Eigen::VectorXd();
     const Eigen::VectorXd nu = P.segment(nu_offset_[e], nc);
+    // λ̃ follows λ̃_p in y (see the top of indirect.h): its column offset.
+    const int lcm = nm + q, lcp = npl + q;
     EventEvaluation ee;
     ev.evaluate(t, xm, xp, DerivativeOrder::kSecond, 1.0, &nu, &ee);
     if (!ee.finite) {
@@ -229,8 +285,14 @@ bool IndirectMpbvp::boundary(const std::vector<Eigen::VectorXd>& ya,
                           "): constraints or cost returned NaN/Inf";
       return false;
     }
-    // Columns of v: t [0], x⁻ [1, 1+nm), x⁺ [1+nm, 1+nm+npl).
+    // Columns of v: t [0], x⁻ [1, 1+nm), x⁺ [1+nm, 1+nm+npl), p; free
+    // parameter j at pv(j).
     const int cm = 1, cp = 1 + nm;
+    auto pv = [&](int j) { return 1 + nm + npl + free_[j]; };
+    // Writes the p̃ columns of rows [r, r+len) from rows [a, a+len) of M (sign s).
+    auto p_columns = [&](int r, int len, const Eigen::MatrixXd& M, int a, double sgn) {
+      for (int j = 0; j < q; ++j) J->d_parameters.block(r, pq + j, len, 1) += sgn * M.block(a, pv(j), len, 1);
+    };
     const Eigen::RowVectorXd dPhi = ee.dphi + nu.transpose() * ee.dpsi;
     const Eigen::MatrixXd& S = ee.hessian;
     // ψ̃ = 0
@@ -239,17 +301,19 @@ bool IndirectMpbvp::boundary(const std::vector<Eigen::VectorXd>& ya,
       if (e > 0) J->d_end[e - 1].block(row, 0, nc, nm) = ee.dpsi.middleCols(cm, nm);
       if (e < N) J->d_start[e].block(row, 0, nc, npl) = ee.dpsi.middleCols(cp, npl);
       if (ti >= 0) J->d_parameters.block(row, ti, nc, 1) = ee.dpsi.col(0);
+      p_columns(row, nc, ee.dpsi, 0, 1.0);
     }
     row += nc;
     // λ⁻ − ∂Φ/∂x⁻ = 0
     if (e > 0) {
       g.segment(row, nm) = lm - dPhi.segment(cm, nm).transpose();
       if (J) {
-        J->d_end[e - 1].block(row, nm, nm, nm).setIdentity();
+        J->d_end[e - 1].block(row, lcm, nm, nm).setIdentity();
         J->d_end[e - 1].block(row, 0, nm, nm) -= S.block(cm, cm, nm, nm);
         if (e < N) J->d_start[e].block(row, 0, nm, npl) -= S.block(cm, cp, nm, npl);
         if (ti >= 0) J->d_parameters.block(row, ti, nm, 1) -= S.block(cm, 0, nm, 1);
         J->d_parameters.block(row, nu_offset_[e], nm, nc) -= ee.dpsi.middleCols(cm, nm).transpose();
+        p_columns(row, nm, S, cm, -1.0);
       }
       row += nm;
     }
@@ -257,11 +321,12 @@ bool IndirectMpbvp::boundary(const std::vector<Eigen::VectorXd>& ya,
     if (e < N) {
       g.segment(row, npl) = lp + dPhi.segment(cp, npl).transpose();
       if (J) {
-        J->d_start[e].block(row, npl, npl, npl).setIdentity();
+        J->d_start[e].block(row, lcp, npl, npl).setIdentity();
         J->d_start[e].block(row, 0, npl, npl) += S.block(cp, cp, npl, npl);
         if (e > 0) J->d_end[e - 1].block(row, 0, npl, nm) += S.block(cp, cm, npl, nm);
         if (ti >= 0) J->d_parameters.block(row, ti, npl, 1) += S.block(cp, 0, npl, 1);
         J->d_parameters.block(row, nu_offset_[e], npl, nc) += ee.dpsi.middleCols(cp, npl).transpose();
+        p_columns(row, npl, S, cp, 1.0);
       }
       row += npl;
     }
@@ -273,30 +338,55 @@ bool IndirectMpbvp::boundary(const std::vector<Eigen::VectorXd>& ya,
         if (e > 0) J->d_end[e - 1].block(row, 0, 1, nm) += S.block(0, cm, 1, nm);
         if (e < N) J->d_start[e].block(row, 0, 1, npl) += S.block(0, cp, 1, npl);
         J->d_parameters.block(row, nu_offset_[e], 1, nc) += ee.dpsi.col(0).transpose();
+        p_columns(row, 1, S, 0, 1.0);
       }
       double H, Ht;
-      Eigen::RowVectorXd Hx;
+      Eigen::RowVectorXd Hx, Hp;
       Eigen::VectorXd f;
       if (e > 0) {
-        if (!hamiltonian_at(e - 1, t, xm, lm, &H, &Hx, &f, &Ht, error)) return false;
+        if (!hamiltonian_at(e - 1, t, xm, lm, &H, &Hx, &f, &Ht, &Hp, error)) return false;
         value += H;
         if (J) {
           J->d_end[e - 1].block(row, 0, 1, nm) += Hx;
-          J->d_end[e - 1].block(row, nm, 1, nm) += f.transpose();
+          J->d_end[e - 1].block(row, lcm, 1, nm) += f.transpose();
           J->d_parameters(row, ti) += Ht;
+          J->d_parameters.block(row, pq, 1, q) += Hp;
         }
       }
       if (e < N) {
-        if (!hamiltonian_at(e, t, xp, lp, &H, &Hx, &f, &Ht, error)) return false;
+        if (!hamiltonian_at(e, t, xp, lp, &H, &Hx, &f, &Ht, &Hp, error)) return false;
         value -= H;
         if (J) {
           J->d_start[e].block(row, 0, 1, npl) -= Hx;
-          J->d_start[e].block(row, npl, 1, npl) -= f.transpose();
+          J->d_start[e].block(row, lcp, 1, npl) -= f.transpose();
           J->d_parameters(row, ti) -= Ht;
+          J->d_parameters.block(row, pq, 1, q) -= Hp;
         }
       }
       g(row) = value;
       ++row;
+    }
+    // λ̃_p⁻ − λ̃_p⁺ − ∂Φ/∂p̃ = 0 (λ̃_p⁻ = 0 at the start, λ̃_p⁺ = 0 at the end).
+    if (q > 0) {
+      for (int j = 0; j < q; ++j) {
+        double value = -dPhi(pv(j));
+        if (e > 0) value += yb[e - 1](nm + j);
+        if (e < N) value -= ya[e](npl + j);
+        g(row + j) = value;
+      }
+      if (J) {
+        if (e > 0) J->d_end[e - 1].block(row, nm, q, q).setIdentity();
+        if (e < N) J->d_start[e].block(row, npl, q, q) -= Eigen::MatrixXd::Identity(q, q);
+        for (int j = 0; j < q; ++j) {
+          const int r = row + j, a = pv(j);
+          if (e > 0) J->d_end[e - 1].block(r, 0, 1, nm) -= S.block(a, cm, 1, nm);
+          if (e < N) J->d_start[e].block(r, 0, 1, npl) -= S.block(a, cp, 1, npl);
+          if (ti >= 0) J->d_parameters(r, ti) -= S(a, 0);
+          J->d_parameters.block(r, nu_offset_[e], 1, nc) -= ee.dpsi.col(a).transpose();
+          for (int i = 0; i < q; ++i) J->d_parameters(r, pq + i) -= S(a, pv(i));
+        }
+      }
+      row += q;
     }
   }
   return true;
@@ -307,6 +397,8 @@ std::string IndirectMpbvp::residual_name(int row) const {
 }
 
 std::string IndirectMpbvp::parameter_name(int index) const {
+  if (index >= param_offset_ && index < num_parameters_)
+    return problem_.parameter_name(free_[index - param_offset_]) + " (scaled)";
   for (int e = 0; e < problem_.num_events(); ++e)
     if (time_index_[e] == index) return "time of " + problem_.event_name(e);
   for (int e = problem_.num_events() - 1; e >= 0; --e)
@@ -316,8 +408,10 @@ std::string IndirectMpbvp::parameter_name(int index) const {
 }
 
 std::string IndirectMpbvp::component_name(int phase, int i) const {
-  const int n = problem_.num_states(phase);
-  return i < n ? problem_.state_name(phase, i) : "lambda_" + problem_.state_name(phase, i - n);
+  const int n = problem_.num_states(phase), q = num_free_parameters();
+  if (i < n) return problem_.state_name(phase, i);
+  if (i < n + q) return "lambda_" + problem_.parameter_name(free_[i - n]);
+  return "lambda_" + problem_.state_name(phase, i - n - q);
 }
 
 }  // namespace libopt

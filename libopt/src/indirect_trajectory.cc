@@ -27,7 +27,8 @@ MpbvpSolution IndirectMpbvp::make_guess(const std::vector<PhaseGuess>& guesses) 
       throw std::invalid_argument(where + ": lambda must have " + std::to_string(n) + " entries");
     const Eigen::VectorXd D = problem_.state_scale(k);
     s.phases[k].tau = g.tau;
-    s.phases[k].y.resize(2 * n, g.tau.size());
+    // y = (x̃, λ̃_p, λ̃); the parameter costates start at 0.
+    s.phases[k].y.setZero(dimension(k), g.tau.size());
     for (Eigen::Index j = 0; j < g.tau.size(); ++j) {
       s.phases[k].y.col(j).head(n) = g.x.col(j).cwiseQuotient(D);
       s.phases[k].y.col(j).tail(n) = g.lambda.size() ? g.lambda : Eigen::VectorXd::Zero(n);
@@ -37,6 +38,10 @@ MpbvpSolution IndirectMpbvp::make_guess(const std::vector<PhaseGuess>& guesses) 
   for (int e = 0; e <= N; ++e)
     if (time_index_[e] >= 0)
       s.parameters(time_index_[e]) = problem_.event_time(e).value / problem_.time_scale();
+  for (int j = 0; j < num_free_parameters(); ++j) {
+    const ParameterSpec& spec = problem_.parameter(free_[j]);
+    s.parameters(param_offset_ + j) = spec.value / spec.scale;
+  }
   const std::string why = s.check_shape(*this);
   if (!why.empty()) throw std::invalid_argument("make_guess: " + why);
   return s;
@@ -52,7 +57,8 @@ OcpTrajectory IndirectMpbvp::trajectory(const MpbvpSolution& solution) const {
     out.multipliers.push_back(
         solution.parameters.segment(nu_offset_[e], events_[e].num_constraints()));
   }
-  out.parameters = problem_.parameters();
+  out.parameters = parameters(solution.parameters);
+  const ParameterOverride guard(free_.empty() ? nullptr : &out.parameters);
   out.min_hamiltonian_curvature = std::numeric_limits<double>::infinity();
   for (int k = 0; k < N; ++k) {
     const ScaledPhase& sp = phases_[k];

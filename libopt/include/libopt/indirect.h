@@ -14,7 +14,31 @@
 // come from AD and du*/d(x, λ, t) from the implicit-function theorem
 // (−H_uu⁻¹ H_u(x,λ,t) on free controls, zero on controls at a bound).
 //
-// Parameters P = [free event times (scaled, in event order); ν̃_0; …; ν̃_N].
+// Parameters P = [free event times (scaled, in event order); ν̃_0; …; ν̃_N;
+//                 p̃ free static parameters (scaled, p̃ = p / scale)].
+//
+// Free static parameters (ParameterKind::kFree). Their first-order
+// condition, from the variation of J + ∫ λᵀ(f − x') dt in p, is
+//   Σ_e ∂Φ_e/∂p̃ + Σ_k ∫_k ∂H̃/∂p̃ dt̃ = 0.
+// It is written with parameter costates λ̃_p (one per free parameter and
+// phase, no quadrature states needed beside them): per phase
+//   λ̃_p' = −∂H̃/∂p̃,
+// and at every event, like the state costates' jumps,
+//   λ̃_p(t_e⁻) − λ̃_p(t_e⁺) − ∂Φ_e/∂p̃ = 0,   λ̃_p(t_0⁻) = λ̃_p(t_N⁺) = 0.
+// Summed over the events they telescope, with ∫_k ∂H̃/∂p̃ dt̃ =
+// λ̃_p(t_k⁺) − λ̃_p(t_{k+1}⁻), into exactly the condition above; λ̃_p(t) is
+// the sensitivity of the cost-to-go to p̃ (as λ̃ is to x̃).
+// The count matches: (N+1)·q conditions for N·q costate components and q
+// parameters. H̃ and the optimal control depend on p̃ (du*/dp̃ from the
+// implicit-function theorem like the other derivatives); every rhs and
+// boundary derivative includes the ∂/∂p̃ terms.
+// Per phase y = (x̃, λ̃_p, λ̃): the parameter costates sit between the
+// states and their costates, so y.head(n) = x̃ and y.tail(n) = λ̃ in every
+// phase whether or not the problem has free parameters.
+// Bounds on free parameters are not enforced here (the conditions above
+// are those of an interior optimum): verify() checks them, so a solution
+// that leaves the bounds fails verification (an active bound needs the
+// direct path, or the parameter fixed at the bound).
 
 #include <memory>
 #include <string>
@@ -69,7 +93,9 @@ class IndirectMpbvp final : public Mpbvp {
   explicit IndirectMpbvp(OcpProblem problem, IndirectOptions options = {});
 
   int num_phases() const override { return problem_.num_phases(); }
-  int dimension(int phase) const override { return 2 * problem_.num_states(phase); }
+  int dimension(int phase) const override {
+    return 2 * problem_.num_states(phase) + num_free_parameters();
+  }
   int num_parameters() const override { return num_parameters_; }
   bool rhs(int phase, double tau, const Eigen::Ref<const Eigen::VectorXd>& y,
            const Eigen::VectorXd& parameters, Eigen::VectorXd& F, Eigen::MatrixXd* dF_dy,
@@ -85,6 +111,12 @@ class IndirectMpbvp final : public Mpbvp {
   // Layout of P.
   int time_parameter(int event) const { return time_index_[event]; }  // −1: fixed
   int multiplier_offset(int event) const { return nu_offset_[event]; }
+  // Free static parameters: their count, and the index in P of the j-th
+  // (scaled p̃_j, OcpProblem::free_parameters() order).
+  int num_free_parameters() const { return static_cast<int>(free_.size()); }
+  int free_parameter_index(int j) const { return param_offset_ + j; }
+  // Every static parameter of the statement (physical) given P.
+  Eigen::VectorXd parameters(const Eigen::VectorXd& P) const;
   // Scaled time of `event` given P.
   double scaled_event_time(int event, const Eigen::VectorXd& parameters) const;
 
@@ -107,15 +139,18 @@ class IndirectMpbvp final : public Mpbvp {
     std::string what;
   };
   // Phase-k Hamiltonian, its gradient in (x̃, λ̃, t̃) and f̃ at the optimal control.
+  // dH_dp: ∂H̃/∂p̃ of the free parameters (envelope theorem).
   bool hamiltonian_at(int phase, double t, const Eigen::VectorXd& x, const Eigen::VectorXd& lambda,
                       double* H, Eigen::RowVectorXd* dH_dx, Eigen::VectorXd* f, double* dH_dt,
-                      std::string* error) const;
+                      Eigen::RowVectorXd* dH_dp, std::string* error) const;
 
   OcpProblem problem_;
   IndirectOptions options_;
   std::vector<ScaledPhase> phases_;
   std::vector<ScaledEvent> events_;
   std::vector<int> time_index_, nu_offset_;
+  std::vector<int> free_;  // indices of the free parameters among p
+  int param_offset_ = 0;
   int num_parameters_ = 0;
   std::vector<Row> rows_;
 };
