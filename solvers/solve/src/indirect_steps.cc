@@ -28,7 +28,7 @@ MpbvpSolution to_mpbvp_guess(const IndirectMpbvp& bvp, const Guess& guess) {
     const ScaledPhase& sp = bvp.scaled_phase(k);
     const int n = problem.num_states(k);
     s.phases[k].tau = guess.phase_tau(k);
-    s.phases[k].y.setZero(2 * n, p.num_points());
+    s.phases[k].y.setZero(bvp.dimension(k), p.num_points());  // (x̃, λ̃_p = 0, λ̃)
     for (int j = 0; j < p.num_points(); ++j) {
       s.phases[k].y.col(j).head(n) = p.x.col(j).cwiseQuotient(sp.state_scale());
       if (p.lambda.cols() == p.x.cols()) s.phases[k].y.col(j).tail(n) = sp.scaled_costate(p.lambda.col(j));
@@ -46,6 +46,12 @@ MpbvpSolution to_mpbvp_guess(const IndirectMpbvp& bvp, const Guess& guess) {
       s.parameters.segment(bvp.multiplier_offset(e), nc) =
           guess.nu[e].cwiseProduct(problem.constraint_scale(e)) / problem.cost_scale();
     }
+  }
+  // Free parameters: the guess's values, else the statement's (p̃ = p / scale).
+  const std::vector<int> free = problem.free_parameters();
+  for (int j = 0; j < bvp.num_free_parameters(); ++j) {
+    const double value = j < guess.free_parameters.size() ? guess.free_parameters(j) : problem.parameter(free[j]).value;
+    s.parameters(bvp.free_parameter_index(j)) = value / problem.parameter(free[j]).scale;
   }
   return s;
 }
@@ -150,6 +156,9 @@ double indirect_objective(const IndirectMpbvp& bvp, const MpbvpSolution& solutio
   const OcpProblem& problem = bvp.problem();
   const int N = problem.num_phases();
   const double T = problem.time_scale(), J = problem.cost_scale();
+  // Every evaluation at the solution's free parameters.
+  const Eigen::VectorXd parameters = bvp.parameters(solution.parameters);
+  const ParameterOverride guard(&parameters);
   double total = 0.0;
   for (int e = 0; e <= N; ++e) {
     if (!problem.event(e).has_cost()) continue;

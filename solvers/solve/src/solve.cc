@@ -57,10 +57,12 @@ struct DirectOutcome {
   OcpTrajectory trajectory;
 };
 
-DirectOutcome run_direct(const OcpProblem& problem, const Guess& guess, Run& run, const std::string& label) {
+DirectOutcome run_direct(const OcpProblem& stated, const Guess& guess, Run& run, const std::string& label) {
   const auto t0 = Clock::now();
   DirectOutcome out;
   const std::vector<StateGuess> states = guess.state_guesses();
+  // Free parameters (and free times) start from the guess's values.
+  const OcpProblem problem = guess.apply_to(stated);
   DirectOptions o = run.options().direct;
   if (!o.log) o.log = run.options().log;
   {
@@ -71,6 +73,10 @@ DirectOutcome run_direct(const OcpProblem& problem, const Guess& guess, Run& run
   if (!out.result.phases.empty()) {
     out.trajectory = to_trajectory(out.result);
     out.trajectory.nu = out.result.nu_physical;
+    out.trajectory.parameters = problem.parameters();
+    const std::vector<int> free = problem.free_parameters();
+    for (size_t j = 0; j < free.size(); ++j)
+      out.trajectory.parameters(free[j]) = out.result.free_parameters(static_cast<Eigen::Index>(j));
     evaluate_along(problem, &out.trajectory);
   }
   SolveStep step{label, s.status, s.message, s.iterations, s.constraint_evaluations, s.jacobian_evaluations,
@@ -133,6 +139,9 @@ std::string indirect_unenforced(const OcpProblem& problem) {
       if (bounded) add(where + " has state bounds");
     }
   }
+  for (int i : problem.free_parameters())
+    if (std::isfinite(problem.parameter(i).lower) || std::isfinite(problem.parameter(i).upper))
+      add("free parameter " + problem.parameter_name(i) + " has bounds");
   return out;
 }
 
@@ -157,7 +166,9 @@ int severity(const Verification& v) {
     if (c.passed) continue;
     int s = 1;
     if (c.name == "resimulation" || c.name == "resimulated_path_constraints") s = 2;
-    if (c.name == "event_residual" || c.name == "path_constraints" || c.name == "bounds") s = 3;
+    if (c.name == "event_residual" || c.name == "path_constraints" || c.name == "bounds" ||
+        c.name == "parameter_bounds")
+      s = 3;
     if (c.name == "trajectory") s = 4;
     worst = std::max(worst, s);
   }
@@ -301,10 +312,6 @@ SolveResult solve(const OcpProblem& problem, const SolveOptions& options, const 
     why = user_guess->validate(problem);
     if (!why.empty()) return fail(Status::kInvalidInput, "invalid guess: " + why);
   }
-  if (!problem.free_parameters().empty())
-    return fail(Status::kInvalidInput,
-                "free parameters (" + problem.parameter_name(problem.free_parameters()[0]) +
-                    ", ...) are not supported by the back-ends yet: fix their values (ParameterKind::kFixed)");
   const SolveMethod method = options.method;
   const bool wants_direct = method == SolveMethod::kDirect || method == SolveMethod::kDirectThenCollocation ||
                             method == SolveMethod::kDirectThenShooting;

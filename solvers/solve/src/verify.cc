@@ -305,12 +305,126 @@ void check_resimulation(const OcpProblem& problem, const OcpTrajectory& tr, cons
         "largest g on the dense re-simulation at " + g_where);
 }
 
+// ∫ of the values `v` at the increasing times `t`: quadratic through
+// consecutive point triples (exact for quadratics on any spacing), the
+// last interval of an odd count from the last triple.
+double integrate(const Eigen::VectorXd& t, const Eigen::VectorXd& v) {
+  const Eigen::Index P = t.size();
+  if (P < 2) return 0.0;
+  if (P == 2) return 0.5 * (t(1) - t(0)) * (v(0) + v(1));
+  // ∫_{t0}^{b} of the quadratic through (t0,v0), (t1,v1), (t2,v2).
+  auto part = [](double t0, double t1, double t2, double v0, double v1, double v2, double a, double b) {
+    // Lagrange basis integrals by 3-point Gauss on [a, b] (exact for quadratics).
+    const double c = 0.5 * (a + b), r = 0.5 * (b - a), g = std::sqrt(0.6);
+    const double xs[3] = {c - g * r, c, c + g * r}, w[3] = {5.0 / 9, 8.0 / 9, 5.0 / 9};
+    double sum = 0.0;
+    for (int i = 0; i < 3; ++i) {
+      const double x = xs[i];
+      const double q = v0 * (x - t1) * (x - t2) / ((t0 - t1) * (t0 - t2)) +
+                       v1 * (x - t0) * (x - t2) / ((t1 - t0) * (t1 - t2)) +
+                       v2 * (x - t0) * (x - t1) / ((t2 - t0) * (t2 - t1));
+      sum += w[i] * q;
+    }
+    return r * sum;
+  };
+  double total = 0.0;
+  Eigen::Index i = 0;
+  for (; i + 2 < P; i += 2) total += part(t(i), t(i + 1), t(i + 2), v(i), v(i + 1), v(i + 2), t(i), t(i + 2));
+  if (i + 1 < P)  // one interval left
+    total += part(t(i - 1), t(i), t(i + 1), v(i - 1), v(i), v(i + 1), t(i), t(i + 1));
+  return total;
+}
+
+void check_parameters(const OcpProblem& problem, const OcpTrajectory& tr, const VerifyTolerances& tol,
+                      Verification* v) {
+  const std::vector<int> free = problem.free_parameters();
+  if (free.empty()) return;
+  const Eigen::VectorXd& p = problem.parameters();
+  double b_worst = 0.0;
+  std::string b_where = "every free parameter inside its bounds";
+  std::vector<int> at_bound(free.size(), 0);  // −1 lower, +1 upper
+  for (size_t j = 0; j < free.size(); ++j) {
+    const ParameterSpec& s = problem.parameter(free[j]);
+    const double lo = (s.lower - p(free[j])) / (1.0 + std::abs(s.lower));
+    const double hi = (p(free[j]) - s.upper) / (1.0 + std::abs(s.upper));
+    if (std::isfinite(s.lower) && lo > -tol.bound) at_bound[j] = -1;
+    if (std::isfinite(s.upper) && hi > -tol.bound) at_bound[j] = 1;
+    const double viol = std::max({0.0, std::isfinite(s.lower) ? lo : 0.0, std::isfinite(s.upper) ? hi : 0.0});
+    if (viol > b_worst || std::isnan(p(free[j]))) {
+      b_worst = std::isnan(p(free[j])) ? INFINITY : viol;
+      b_where = problem.parameter_name(free[j]) + " = " + fmt("%.10g", p(free[j])) + " outside [" +
+                fmt("%.10g", s.lower) + ", " + fmt("%.10g", s.upper) +
+                "]: the bound is active at the optimum and this solution does not hold it (the indirect path "
+                "treats parameters as unbounded: use the direct path, or fix the parameter at the bound)";
+    }
+  }
+  add(v, "parameter_bounds", b_worst, tol.bound, b_where);
+  // Stationarity, where the trajectory has costates and ν.
+  const int N = problem.num_phases();
+  bool costates = static_cast<int>(tr.nu.size()) == problem.num_events();
+  bool have_H = true;
+  for (int k = 0; k < N; ++k) {
+    const PhaseTrajectory& ph = tr.phases[k];
+    costates = costates && ph.lambda.rows() == problem.num_states(k) && ph.lambda.cols() == ph.t.size() &&
+               ph.lambda.allFinite();
+    have_H = have_H && finite_all(ph.H);
+  }
+  if (!costates) return;
+  const int np = problem.num_parameters();
+  Eigen::VectorXd dJ = Eigen::VectorXd::Zero(np);  // Σ ∂Φ/∂p + Σ ∫ ∂H/∂p dt, physical
+  for (int e = 0; e <= N; ++e) {
+    Eigen::VectorXd xm, xp;
+    event_states(tr, e, &xm, &xp);
+    EventEvaluation out;
+    problem.event(e).evaluate(tr.event_times(e), xm, xp, p, DerivativeOrder::kFirst, 1.0, nullptr, &out);
+    if (tr.nu[e].size() != out.psi.size()) return;
+    const Eigen::RowVectorXd dPhi = out.dphi + tr.nu[e].transpose() * out.dpsi;
+    dJ += dPhi.tail(np).transpose();
+  }
+  for (int k = 0; k < N; ++k) {
+    const PhaseModel& m = problem.phase(k);
+    const PhaseTrajectory& ph = tr.phases[k];
+    const int n = m.num_states(), nc = m.num_controls();
+    Eigen::MatrixXd Hp(np, ph.t.size());
+    for (Eigen::Index j = 0; j < ph.t.size(); ++j) {
+      PhaseEvaluation e;
+      m.evaluate(ph.t(j), ph.x.col(j), ph.u.col(j), p, DerivativeOrder::kFirst, PhaseVariables::kAll, nullptr, &e);
+      Hp.col(j) = (e.dL.segment(n + nc + 1, np) + ph.lambda.col(j).transpose() * e.df.middleCols(n + nc + 1, np))
+                      .transpose();
+    }
+    for (int i = 0; i < np; ++i) dJ(i) += integrate(ph.t, Hp.row(i).transpose());
+  }
+  double worst = 0.0;
+  std::string where;
+  for (size_t j = 0; j < free.size(); ++j) {
+    const double d = problem.parameter(free[j]).scale / problem.cost_scale() * dJ(free[j]);
+    // At a lower bound J may only grow with p (d ≥ 0), at an upper one only fall.
+    const double r = at_bound[j] < 0 ? std::max(0.0, -d) : at_bound[j] > 0 ? std::max(0.0, d) : std::abs(d);
+    if (!(r <= worst)) {
+      worst = std::isfinite(r) ? r : INFINITY;
+      where = problem.parameter_name(free[j]) + (at_bound[j] ? " (at a bound)" : "");
+    }
+    if (where.empty()) where = problem.parameter_name(free[j]);
+  }
+  add(v, "parameter_stationarity", worst, have_H ? tol.parameter_stationarity : tol.parameter_stationarity_direct,
+      "scaled dJ/dp = dPhi/dp + integral of dH/dp, largest for " + where +
+          (have_H ? "" : " (direct costate estimates)"));
+}
+
+// The statement with the trajectory's values of the free parameters.
+OcpProblem with_trajectory_parameters(const OcpProblem& problem, const OcpTrajectory& tr) {
+  OcpProblem out = problem;
+  if (tr.parameters.size() == problem.num_parameters())
+    for (int i : problem.free_parameters()) out.set_parameter_value(i, tr.parameters(i));
+  return out;
+}
+
 }  // namespace
 
 bool VerifyTolerances::validate(std::string* why) const {
   const double values[] = {event_residual, hamiltonian_spread, transversality, path_constraint, bound,
                            resimulation,   resimulation_rtol,  resimulation_atol,
-                           resimulated_path_constraint};
+                           resimulated_path_constraint, parameter_stationarity, parameter_stationarity_direct};
   for (double t : values)
     if (!(std::isfinite(t) && t > 0)) {
       if (why) *why = "verification tolerances must be positive and finite";
@@ -344,10 +458,14 @@ const VerificationCheck* Verification::find(const std::string& name) const {
   return nullptr;
 }
 
-Verification verify(const OcpProblem& problem, const OcpTrajectory& trajectory,
+Verification verify(const OcpProblem& stated, const OcpTrajectory& trajectory,
                     const VerifyTolerances& tolerances) {
   Verification v;
-  std::string why = problem.validate();
+  // The statement is validated as given; the checks evaluate it at the
+  // trajectory's free-parameter values (which may lie outside their bounds:
+  // parameter_bounds reports that).
+  std::string why = stated.validate();
+  const OcpProblem problem = with_trajectory_parameters(stated, trajectory);
   if (why.empty() && !tolerances.validate(&why)) why = "invalid tolerances: " + why;
   if (why.empty()) why = check_shape(problem, trajectory);
   if (why.empty() && !trajectory.ok) why = "the trajectory is not usable: " + trajectory.error;
@@ -359,11 +477,14 @@ Verification verify(const OcpProblem& problem, const OcpTrajectory& trajectory,
   check_path_and_bounds(problem, trajectory, tolerances, &v);
   if (tolerances.check_hamiltonian) check_hamiltonian(problem, trajectory, tolerances, &v);
   if (tolerances.check_resimulation) check_resimulation(problem, trajectory, tolerances, &v);
+  check_parameters(problem, trajectory, tolerances, &v);
   v.passed = std::all_of(v.checks.begin(), v.checks.end(), [](const VerificationCheck& c) { return c.passed; });
   return v;
 }
 
-void evaluate_along(const OcpProblem& problem, OcpTrajectory* tr) {
+void evaluate_along(const OcpProblem& stated, OcpTrajectory* tr) {
+  // The trajectory's own values of the free parameters, where it has them.
+  const OcpProblem problem = with_trajectory_parameters(stated, *tr);
   tr->parameters = problem.parameters();
   for (int k = 0; k < problem.num_phases() && k < static_cast<int>(tr->phases.size()); ++k) {
     const PhaseModel& m = problem.phase(k);

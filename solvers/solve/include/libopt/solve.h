@@ -11,10 +11,10 @@
 //  2. if it fails and the problem declares a homotopy parameter: direct at
 //     the parameter's homotopy start, then continuation along it to the
 //     stated value (each step warm-started from the last);
-//  3. when the indirect path can honour the statement (no path
-//     constraints, no state bounds, no free parameters): the direct
-//     solution's costate estimates start collocation (the handoff), which
-//     converges the exact indirect optimum;
+//  3. the direct solution's costate estimates (and free-parameter values)
+//     start collocation (the handoff), which converges the exact indirect
+//     optimum; what the indirect path does not enforce (path constraints,
+//     state bounds, bounds of free parameters) verification checks;
 //  4. verify() the result; the first verified answer of (indirect,
 //     direct) is returned, else the best unverified one with its failures.
 // With a guess that has costates, kAuto tries collocation from it first

@@ -14,7 +14,21 @@
 //    event's jump (x⁺ from the event's constraints given x⁻, in the
 //    least-squares sense), and the re-simulated end state of each phase is
 //    compared with the trajectory's (scaled by the state scale); path constraints
-//    are checked again on the dense re-simulated trajectory.
+//    are checked again on the dense re-simulated trajectory;
+//  - free static parameters (ParameterKind::kFree, values from
+//    OcpTrajectory::parameters): "parameter_bounds", each within its
+//    [lower, upper] (the indirect path does not enforce them: a solution
+//    that leaves them fails here, and the detail says the bound is active);
+//    and "parameter_stationarity", where the trajectory has costates:
+//      r_j = (s_j / J) |Σ_e ∂Φ_e/∂p_j + Σ_k ∫_k ∂H/∂p_j dt|
+//    (physical Φ_e = φ_e + ν_eᵀψ_e with OcpTrajectory::nu, H = L + λᵀf;
+//    in the scaled units of libopt/scaling.h), the integral by piecewise-
+//    quadratic quadrature over the trajectory's points. A parameter at a
+//    bound only needs the sign that keeps it there (r = the part of the
+//    derivative pointing into the interval). Threshold parameter_stationarity
+//    on an indirect solution; on a direct one (costates estimated from the
+//    NLP multipliers, no H: PhaseTrajectory::H NaN) the looser
+//    parameter_stationarity_direct.
 //
 // Thresholds (VerifyTolerances) are in the solver's scaled units unless
 // said otherwise; the defaults are those of a converged solution in the
@@ -44,6 +58,8 @@ struct VerifyTolerances {
   // Path constraints on the dense re-simulation: g (scaled) at most this.
   double resimulated_path_constraint = 1e-3;
   int resimulation_points_per_phase = 400;
+  double parameter_stationarity = 1e-6;         // indirect solutions (scaled)
+  double parameter_stationarity_direct = 1e-4;  // direct costate estimates (scaled)
   bool check_hamiltonian = true;         // false: skip H checks (e.g. direct costates)
   bool check_resimulation = true;
   bool validate(std::string* why) const;
