@@ -37,12 +37,15 @@ TEST_CASE("solve: invalid input gives kInvalidInput with a message", "[solve]") 
     CHECK(r.status == Status::kInvalidInput);
     CHECK(r.message == "invalid guess: guess phase 0: u contains NaN or Inf");
   }
-  SECTION("free parameters are refused until the back-ends support them") {
+  SECTION("a guess with the wrong number of free-parameter values") {
+    // (Free parameters are solved: tests/solvers/solve/free_parameter_solve_test.cc.)
     OcpProblem q = p;
     q.add_parameter(ParameterSpec::free("p", 0.0, -1.0, 1.0));
-    const SolveResult r = solve(q);
+    Guess g = default_guess(p);
+    g.free_parameters = Eigen::Vector2d(0.1, 0.2);
+    const SolveResult r = solve(q, {}, &g);
     CHECK(r.status == Status::kInvalidInput);
-    CHECK(r.message.find("free parameters (p, ...) are not supported") != std::string::npos);
+    CHECK(r.message.find("invalid guess: free_parameters must have one entry per free parameter") == 0);
   }
   SECTION("an invalid statement") {
     OcpProblem q;
