@@ -3,10 +3,38 @@
 //   vls_ascent [--config-name thesis|nominal-3stage|vls-4stage] [--config FILE]
 //              [--method collocation|shooting|direct|direct+indirect] [--threads N] [--output DIR]
 //              [--no-plots] [--quiet]
+//              [--model planar|3d] [--inclination-deg I] [--altitude-km H]
+#include "ascent3d_solver.h"
 #include "ascent_solver.h"
 #include "driver/cli.h"
 #include "report.h"
+#include "report3d.h"
 #include "settings.h"
+
+namespace {
+
+// --model 3d: the ascent to an inclined orbit (ascent3d_solver.h).
+int run_3d(const driver::CommonOptions& common, const vls_ascent::Settings& settings) {
+  const vls_ascent::Ascent3dResult result =
+      vls_ascent::solve_ascent_3d(settings.config, settings.mission3d, settings.solve);
+  driver::OutputFiles files(common.output);
+  files.add_json("summary.json", vls_ascent::summary_json_3d(settings.config_name, settings.solve.method, result));
+  const bool has_trajectory = !result.trajectory.phases.empty();
+  if (has_trajectory) files.add_csv("trajectory.csv", vls_ascent::trajectory_csv_3d(result));
+  files.commit();
+  if (has_trajectory && !common.no_plots) {
+    const std::string why =
+        driver::render_plots(common.output, vls_ascent::figures_3d("VLS " + settings.config_name + " 3-D"));
+    if (!why.empty()) driver::say(common, "plots: " + why);
+  }
+  driver::say(common, vls_ascent::final_report_3d(result));
+  driver::say(common, "results in " + common.output);
+  if (result.status == libopt::Status::kConverged) return driver::kExitSolved;
+  if (result.status == libopt::Status::kUnreachable) return driver::kExitNoSolution;
+  return driver::kExitFailed;
+}
+
+}  // namespace
 
 int main(int argc, char** argv) {
   CLI::App app{"Minimum-time (or maximum-mass) ascent of the VLS to a circular orbit"};
@@ -20,12 +48,20 @@ int main(int argc, char** argv) {
       ->check(CLI::IsMember({"collocation", "shooting", "direct", "direct+indirect"}));
   app.add_option("--threads", threads, "threads for multiple shooting (0: all cores)")
       ->check(CLI::Range(0, 256));
+  vls_ascent::Cli3d cli3d;
+  app.add_option("--model", cli3d.model, "ascent model (default: planar)")->check(CLI::IsMember({"planar", "3d"}));
+  app.add_option("--inclination-deg", cli3d.inclination_deg,
+                 "3-D: target inclination (default: |launch latitude|, due east)")
+      ->check(CLI::Range(0.0, 180.0));
+  app.add_option("--altitude-km", cli3d.altitude_km, "3-D: target altitude (default: the configuration's)")
+      ->check(CLI::Range(1e-3, 1e6));
   return driver::run_driver(app, argc, argv, [&]() -> int {
     driver::Config file = driver::load_config(common);
-    vls_ascent::Settings settings = vls_ascent::read_settings(file, config_name, method, threads);
+    vls_ascent::Settings settings = vls_ascent::read_settings(file, config_name, method, threads, cli3d);
     settings.solve.progress = [&](const std::string& line) { driver::say(common, line); };
     driver::say(common, "vls_ascent: configuration '" + settings.config_name + "', method " +
-                            settings.solve.method);
+                            settings.solve.method + (settings.model == "3d" ? ", 3-D model" : ""));
+    if (settings.model == "3d") return run_3d(common, settings);
     const vls_ascent::AscentResult result = vls_ascent::solve_ascent(settings.config, settings.solve);
 
     driver::OutputFiles files(common.output);

@@ -31,6 +31,8 @@ void say(const SolveOptions& o, const std::string& line) {
 // are enough there.
 constexpr double kExploreTolerance = 1e-5;
 
+}  // namespace
+
 // The driver's settings as options of the one-call solve.
 libopt::SolveOptions solve_options(const SolveOptions& o) {
   libopt::SolveOptions s;
@@ -57,12 +59,7 @@ libopt::SolveOptions solve_options(const SolveOptions& o) {
   return s;
 }
 
-double last_stage_propellant_used(const OcpTrajectory& tr) {
-  const auto& last = tr.phases.back();
-  return last.x(4, 0) - last.x(4, last.x.cols() - 1);
-}
-
-// The strategy's steps in words, and the evaluation counts of a result.
+// The strategy's steps in words.
 std::string strategy_of(const libopt::SolveResult& r) {
   std::string s;
   for (const SolveStep& step : r.steps) {
@@ -72,6 +69,14 @@ std::string strategy_of(const libopt::SolveResult& r) {
   return s;
 }
 
+namespace {
+
+double last_stage_propellant_used(const OcpTrajectory& tr) {
+  const auto& last = tr.phases.back();
+  return last.x(4, 0) - last.x(4, last.x.cols() - 1);
+}
+
+// The evaluation counts of a result.
 void count(const libopt::SolveResult& r, AscentResult* out) {
   out->iterations += r.iterations();
   out->evaluations.rhs += r.function_evaluations();

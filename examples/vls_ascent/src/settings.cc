@@ -1,14 +1,70 @@
 #include "settings.h"
 
+#include <cmath>
 #include <stdexcept>
 
 namespace vls_ascent {
 
 using namespace libopt;
 
+namespace {
+
+constexpr double kDeg = M_PI / 180.0;
+
+// The 3-D target from the file and the command line (after the planar keys).
+void read_3d(driver::Config& file, const Cli3d& cli, Settings& s) {
+  const vls::Configuration& c = s.config;
+  Mission3d& m = s.mission3d;
+  const bool file_altitude = file.has("mission.target_altitude_km");
+  const bool file_inclination = file.has("mission.inclination_deg");
+  const bool file_pad = file.has("mission.pad_velocity");
+  const bool file_branch = file.has("mission.azimuth_branch");
+  if (s.model != "3d") {
+    if (file_altitude || file_inclination || file_pad || file_branch)
+      throw driver::ConfigError("config '" + file.source() +
+                                "': mission.target_altitude_km, mission.inclination_deg, mission.pad_velocity "
+                                "and mission.azimuth_branch belong to the 3-D model: set model = \"3d\" (or --model 3d)");
+    if (!std::isnan(cli.inclination_deg) || !std::isnan(cli.altitude_km))
+      throw driver::ConfigError("--inclination-deg and --altitude-km need --model 3d");
+    return;
+  }
+  m.target_radius_m = c.mission.target_radius_m;
+  if (file_altitude) {
+    if (file.has("mission.target_radius_m"))
+      throw driver::ConfigError("config '" + file.source() +
+                                "': give mission.target_altitude_km or mission.target_radius_m, not both");
+    double h = 0.0;
+    file.read("mission.target_altitude_km", h, 1e-3, 1e6);
+    m.target_radius_m = c.environment.earth_radius_m + 1000.0 * h;
+  }
+  if (!std::isnan(cli.altitude_km)) m.target_radius_m = c.environment.earth_radius_m + 1000.0 * cli.altitude_km;
+  double inclination_deg = std::abs(c.environment.latitude_deg);
+  file.read("mission.inclination_deg", inclination_deg, 0.0, 180.0);
+  if (!std::isnan(cli.inclination_deg)) inclination_deg = cli.inclination_deg;
+  m.inclination_rad = inclination_deg * kDeg;
+  std::string pad = "earth_rotation", branch = "northward";
+  file.read("mission.pad_velocity", pad, {"earth_rotation", "mission_tangential"});
+  file.read("mission.azimuth_branch", branch, {"northward", "southward"});
+  m.pad_velocity = pad == "earth_rotation" ? vls::PadVelocity::kEarthRotation : vls::PadVelocity::kMissionTangential;
+  m.branch = branch == "northward" ? vls::AzimuthBranch::kNorthward : vls::AzimuthBranch::kSouthward;
+  if (!(m.target_radius_m > c.mission.initial_radius_m))
+    throw driver::ConfigError("3-D target radius " + std::to_string(m.target_radius_m) +
+                              " m must exceed the pad radius " + std::to_string(c.mission.initial_radius_m) +
+                              " m: raise --altitude-km / mission.target_altitude_km");
+  try {
+    vls::check_inclination(c, m.inclination_rad);
+  } catch (const std::invalid_argument& e) {
+    throw driver::ConfigError(std::string(e.what()) + " (--inclination-deg / mission.inclination_deg)");
+  }
+}
+
+}  // namespace
+
 Settings read_settings(driver::Config& file, const std::string& cli_config_name,
-                       const std::string& cli_method, int cli_threads) {
+                       const std::string& cli_method, int cli_threads, const Cli3d& cli3d) {
   Settings s;
+  file.read("model", s.model, {"planar", "3d"});
+  if (!cli3d.model.empty()) s.model = cli3d.model;
   file.read("config_name", s.config_name, vls::configuration_names());
   if (!cli_config_name.empty()) s.config_name = cli_config_name;
   s.config = vls::named_configuration(s.config_name);
@@ -57,12 +113,13 @@ Settings read_settings(driver::Config& file, const std::string& cli_config_name,
                               " stages; keys stage1 .. stage" + std::to_string(c.stages.size()) +
                               " only");
   }
-  file.reject_unknown_keys();
   try {
     vls::validate(c);
   } catch (const std::invalid_argument& err) {
     throw driver::ConfigError(err.what());
   }
+  read_3d(file, cli3d, s);
+  file.reject_unknown_keys();
   return s;
 }
 
