@@ -16,7 +16,7 @@ function(libopt_add_driver name)
 endfunction()
 
 add_subdirectory(common)
-foreach(driver lqr_design stage_mass orbit_raising vls_ascent)
+foreach(driver lqr_design stage_mass orbit_raising vls_ascent vls_sweep)
   if(EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/${driver}/CMakeLists.txt")
     add_subdirectory(${driver})
   endif()
