@@ -30,6 +30,8 @@ if(MPI_CXX_FOUND)
   target_compile_definitions(vls_sweep_lib PUBLIC LIBOPT_SWEEP_MPI)
   target_link_libraries(vls_sweep_lib PUBLIC MPI::MPI_CXX)
   message(STATUS "vls_sweep: with MPI (${MPI_CXX_LIBRARIES})")
+  # For the tests (tests/examples/vls_sweep): the launcher that goes with it.
+  set_property(GLOBAL PROPERTY VLS_SWEEP_MPIEXEC "${MPIEXEC_EXECUTABLE}")
 else()
   message(STATUS "vls_sweep: without MPI (one process); install libopenmpi-dev for MPI runs")
 endif()

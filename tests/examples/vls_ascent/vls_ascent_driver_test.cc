@@ -69,3 +69,29 @@ TEST_CASE("vls_ascent rejects bad input with exit code 2 and writes nothing") {
   CHECK(run_program(std::string(VLS_ASCENT_EXE) + " --config-name vls-9stage --output " + out.string()) == 2);
   CHECK_FALSE(fs::exists(out));
 }
+
+TEST_CASE("vls_ascent --model 3d writes the 3-D keys and Cartesian states; a low inclination exits 2") {
+  const fs::path out = scratch("3d");
+  REQUIRE(run_program(std::string(VLS_ASCENT_EXE) + " --quiet --no-plots --model 3d --method direct --output " +
+                      out.string()) == 0);
+  std::ifstream in(out / "summary.json");
+  const nlohmann::json s = nlohmann::json::parse(in);
+  for (const char* key : {"status", "model", "final_mass_kg", "payload_kg", "final_time_s", "staging_times_s",
+                          "launch_azimuth_deg", "inclination_deg", "checks", "resimulation_error", "verified"})
+    CHECK(s.contains(key));
+  CHECK(s.at("model") == "3d");
+  CHECK(s.at("status") == "converged");
+  CHECK(s.at("inclination_deg").get<double>() == Approx(2.3).margin(1e-6));
+  // The pad moves at ω × r, 0.9 m/s faster than the planar lift-off: 0.054 kg more.
+  CHECK(s.at("final_mass_kg").get<double>() == Approx(2907.711).margin(2e-3));
+  std::ifstream csv(out / "trajectory.csv");
+  std::string header;
+  std::getline(csv, header);
+  CHECK(header.rfind("t_s,phase,rx_m,ry_m,rz_m,vx_mps,vy_mps,vz_mps,m_kg", 0) == 0);
+  fs::remove_all(out);
+  CHECK(run_program(std::string(VLS_ASCENT_EXE) + " --model 3d --inclination-deg 1.5 --output " + out.string()) ==
+        2);
+  CHECK_FALSE(fs::exists(out));
+  CHECK(run_program(std::string(VLS_ASCENT_EXE) + " --inclination-deg 10 --output " + out.string()) == 2);
+  CHECK_FALSE(fs::exists(out));
+}

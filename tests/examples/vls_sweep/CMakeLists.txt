@@ -1,0 +1,8 @@
+libopt_require("vls_sweep tests" vls_sweep vls_sweep_lib)
+libopt_add_test(vls_sweep_tests SOURCES grid_test.cc vls_sweep_driver_test.cc LIBS vls_sweep_lib)
+target_compile_definitions(vls_sweep_tests PRIVATE VLS_SWEEP_EXE="$<TARGET_FILE:vls_sweep>")
+get_property(vls_sweep_mpiexec GLOBAL PROPERTY VLS_SWEEP_MPIEXEC)
+if(vls_sweep_mpiexec)
+  target_compile_definitions(vls_sweep_tests PRIVATE VLS_SWEEP_MPIRUN="${vls_sweep_mpiexec}")
+endif()
+add_dependencies(vls_sweep_tests vls_sweep)
