@@ -8,7 +8,8 @@ PACKAGES=(
   libeigen3-dev coinor-libipopt-dev libnlopt-cxx-dev libsuitesparse-dev
   libsundials-dev libslicot-dev liblapack-dev
   libtomlplusplus-dev nlohmann-json3-dev libcli11-dev catch2 libbenchmark-dev
-  python3 python3-matplotlib
+  python3 python3-matplotlib python3-scipy
+  libopenmpi-dev openmpi-bin
 )
 
 missing=()

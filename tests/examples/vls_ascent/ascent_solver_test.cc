@@ -8,7 +8,7 @@
 
 using namespace libopt;
 using vls_ascent::AscentResult;
-using vls_ascent::SolveOptions;
+using AscentOptions = vls_ascent::SolveOptions;
 
 namespace {
 
@@ -38,7 +38,7 @@ void require_verified(const AscentResult& r) {
 
 TEST_CASE("thesis configuration from a cold start: collocation and shooting agree, near the thesis") {
   const vls::Configuration c = vls::named_configuration("thesis");
-  SolveOptions collocation;
+  AscentOptions collocation;
   const AscentResult a = vls_ascent::solve_ascent(c, collocation);
   require_verified(a);
   // The thesis reports 325.95 s and 2913.97 kg from its own code; the spec
@@ -49,7 +49,7 @@ TEST_CASE("thesis configuration from a cold start: collocation and shooting agre
   CHECK(a.trajectory.event_times(1) == Approx(63.0).epsilon(1e-9));
   CHECK(a.trajectory.event_times(2) == Approx(125.0).epsilon(1e-9));
 
-  SolveOptions shooting;
+  AscentOptions shooting;
   shooting.method = "shooting";
   shooting.threads = 2;
   const AscentResult b = vls_ascent::solve_ascent(c, shooting);
@@ -60,7 +60,7 @@ TEST_CASE("thesis configuration from a cold start: collocation and shooting agre
   // The direct path (Ipopt) on the same statement, verified by re-simulation,
   // agrees with the indirect optimum to 1e-5; its handoff converges the
   // exact indirect solution.
-  SolveOptions direct;
+  AscentOptions direct;
   direct.method = "direct";
   const AscentResult d = vls_ascent::solve_ascent(c, direct);
   INFO(d.message);

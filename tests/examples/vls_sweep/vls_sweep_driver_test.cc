@@ -120,7 +120,11 @@ TEST_CASE("vls_sweep on 2 MPI ranks gives the 1-rank CSV but for rank and wall t
   }
   const std::vector<std::string> reference = reference_rows();
   const fs::path out = scratch("mpi2");
-  REQUIRE(run_program(std::string(VLS_SWEEP_MPIRUN) + " -n 2 --oversubscribe --allow-run-as-root " + quick(out)) == 0);
+  // Open MPI's own start-up allocations are reported as leaks by the
+  // sanitizer build's LeakSanitizer: leak checking is off for the ranks
+  // (address and UB checks stay on).
+  REQUIRE(run_program("ASAN_OPTIONS=detect_leaks=0 " + std::string(VLS_SWEEP_MPIRUN) +
+                      " -x ASAN_OPTIONS -n 2 --oversubscribe --allow-run-as-root " + quick(out)) == 0);
   CHECK(deterministic_rows(out / "sweep.csv") == reference);
   const nlohmann::json s = summary(out);
   CHECK(s.at("this_run").at("ranks").get<int>() == 2);
