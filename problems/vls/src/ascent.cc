@@ -27,6 +27,24 @@ OcpProblem make_problem(const Configuration& c, const AscentOptions& options) {
   // The aerodynamic forces' scale: a homotopy a solve strategy may follow
   // from the vacuum problem (easily reached from a cold start).
   ocp.add_parameter(ParameterSpec::homotopy("aero_scale", c.aero_scale, 0.0));
+  const int S = static_cast<int>(c.stages.size());
+  std::vector<double> structure_ratio;
+  if (options.free_staging) {
+    if (S < 2) throw std::invalid_argument("free staging needs at least two stages");
+    if (c.stages.back().dropped_mass_kg != 0.0)
+      throw std::invalid_argument("free staging: the last stage must drop no structure (its propellant is what "
+                                  "the lift-off mass leaves above reference_dry_mass_kg)");
+    if (!(options.staging_bound_fraction > 0.0 && options.staging_bound_fraction < 1.0))
+      throw std::invalid_argument("free staging: staging_bound_fraction must lie in (0, 1)");
+    for (int j = 0; j + 1 < S; ++j) {
+      const Stage& s = c.stages[j];
+      structure_ratio.push_back(s.dropped_mass_kg / s.propellant_kg);
+      const double f = options.staging_bound_fraction;
+      ocp.add_parameter(ParameterSpec::free("p" + std::to_string(j + 1) + "_kg", s.propellant_kg,
+                                            (1.0 - f) * s.propellant_kg, (1.0 + f) * s.propellant_kg,
+                                            s.propellant_kg));
+    }
+  }
   ocp.set_time_scale(100.0);
   ocp.set_cost_scale(min_time ? 100.0 : 1000.0);
   Eigen::VectorXd state_scale(5);
@@ -52,6 +70,16 @@ OcpProblem make_problem(const Configuration& c, const AscentOptions& options) {
       po.name = s.name;
       po.state_lower = Eigen::VectorXd::Constant(5, -std::numeric_limits<double>::infinity());
       po.state_lower(4) = burnout[si];  // the propellant it has
+      if (options.free_staging && si + 1 < S) {
+        // Propellant p(1 + si) burnt in the nominal time; the burnout event
+        // holds the mass (which then depends on p: no constant bound).
+        phase.propellant_parameter = 1 + si;
+        phase.burn_time_s = s.burn_time_s();
+        phase.exhaust_velocity = s.exhaust_velocity_mps();
+        po.state_lower(4) = -std::numeric_limits<double>::infinity();
+      } else if (options.free_staging) {
+        po.state_lower(4) = c.mission.reference_dry_mass_kg;
+      }
       po.control_names = {"beta"};
       po.angle_controls = {true};
     }
@@ -80,8 +108,12 @@ OcpProblem make_problem(const Configuration& c, const AscentOptions& options) {
       ev.name = "burnout of " + s.name;
       ev.constraint_scale.resize(6);
       ev.constraint_scale << 1e6, 1.0, 1e3, 1e3, 1e4, 1e4;
-      ocp.set_event(k + 1, make_event(Burnout{burnout[si], s.dropped_mass_kg}),
-                    EventTime::free_time(t, 0.0, 1e5), ev);
+      if (options.free_staging)
+        ocp.set_event(k + 1, make_event(StagingBurnout{c.mission.liftoff_mass_kg, structure_ratio, si}),
+                      EventTime::free_time(t, 0.0, 1e5), ev);
+      else
+        ocp.set_event(k + 1, make_event(Burnout{burnout[si], s.dropped_mass_kg}),
+                      EventTime::free_time(t, 0.0, 1e5), ev);
     }
   }
   const Stage& last = c.stages.back();
@@ -92,6 +124,27 @@ OcpProblem make_problem(const Configuration& c, const AscentOptions& options) {
                 make_event(TargetOrbit{c.mission.target_radius_m, c.environment.mu, !min_time}),
                 EventTime::free_time(t + 0.9 * last.burn_time_s(), 0.0, 1e5), fe);
   return ocp;
+}
+
+}  // namespace libopt::vls
+
+namespace libopt::vls {
+
+StagingDesign staging_design(const Configuration& c, const std::vector<double>& p) {
+  const size_t S = c.stages.size();
+  if (S < 2 || p.size() + 1 != S)
+    throw std::invalid_argument("staging_design: one propellant mass per stage before the last expected");
+  StagingDesign d;
+  double left = c.mission.liftoff_mass_kg - c.mission.reference_dry_mass_kg;
+  for (size_t j = 0; j + 1 < S; ++j) {
+    const Stage& s = c.stages[j];
+    d.propellant_kg.push_back(p[j]);
+    d.structure_kg.push_back(s.dropped_mass_kg / s.propellant_kg * p[j]);
+    left -= p[j] + d.structure_kg.back();
+  }
+  d.propellant_kg.push_back(left);
+  d.structure_kg.push_back(0.0);
+  return d;
 }
 
 }  // namespace libopt::vls

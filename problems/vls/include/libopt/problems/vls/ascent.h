@@ -10,6 +10,7 @@
 //   enforces it, the indirect path's solutions are checked against it).
 //   Objective: minimum time (L = 1) or maximum final mass (φ = −m(t_f)).
 #include <cmath>
+#include <vector>
 
 #include <Eigen/Core>
 
@@ -35,6 +36,12 @@ struct AscentPhase {
   bool minimum_time = true;
   bool powered = true;
   double max_dynamic_pressure = 0.0;  // > 0: path constraint q ≤ q_max (direct path)
+  // Free staging (AscentOptions::free_staging): the propellant is the
+  // static parameter p(propellant_parameter), burnt in the fixed time
+  // burn_time_s: k = p / t_Q, T = exhaust_velocity · k. −1: thrust and
+  // mass_flow as given.
+  int propellant_parameter = -1;
+  double burn_time_s = 0.0, exhaust_velocity = 0.0;
 
   int num_states() const { return 5; }
   int num_controls() const { return powered ? 1 : 0; }
@@ -72,13 +79,14 @@ struct AscentPhase {
     dx(1) = v / r;
     dx(2) = g + v * v / r;
     dx(3) = -ur * v / r;
-    dx(4) = T(-mass_flow);
+    const T k = propellant_parameter >= 0 ? T(p(propellant_parameter)) / burn_time_s : T(mass_flow);
+    dx(4) = -k;
     if (!powered) {
       dx(4) = 0.0 * r;
       return;
     }
     const T sb = sin(u(0)), cb = cos(u(0));
-    T axial = T(thrust), normal = 0.0 * r;
+    T axial = propellant_parameter >= 0 ? T(exhaust_velocity * k) : T(thrust), normal = 0.0 * r;
     if (aero_set > 0 && (p.size() > 0 || aero_scale > 0.0)) {
       const T scale = p.size() > 0 ? T(p(0)) : T(aero_scale);
       const T w = relative_tangential(x);
@@ -144,6 +152,25 @@ struct Burnout {
   }
 };
 
+// Burnout of stage `stage` when the propellant masses of the stages
+// before the last are the free parameters p(1 + j) (AscentOptions::
+// free_staging): the stage structure is ε_j p_j, so the mass before the
+// drop is m_0 − Σ_{j<i} (1 + ε_j) p_j − p_i and the drop is ε_i p_i.
+struct StagingBurnout {
+  double liftoff_mass = 0.0;
+  std::vector<double> structure_ratio;  // ε_j of the stages before the last
+  int stage = 0;
+  int num_constraints() const { return 6; }
+  template <class T>
+  void constraints(const T&, const Vec<T>& xm, const Vec<T>& xp, const Vec<T>& p, Vec<T>& psi) const {
+    for (int i = 0; i < 4; ++i) psi(i) = xp(i) - xm(i);
+    T before = T(liftoff_mass) - p(1 + stage);
+    for (int j = 0; j < stage; ++j) before -= (1.0 + structure_ratio[j]) * p(1 + j);
+    psi(4) = xm(4) - before;
+    psi(5) = xp(4) - xm(4) + structure_ratio[stage] * p(1 + stage);
+  }
+};
+
 // End of a coast: ignition of the next stage, all states continuous.
 struct Ignition {
   int num_constraints() const { return 5; }
@@ -174,6 +201,16 @@ struct TargetOrbit {
 struct AscentOptions {
   double max_dynamic_pressure_pa = 0.0;  // > 0: q cap as a path constraint (direct path)
   double coast_guess_s = 800.0;          // initial guess of the coast length
+  // Staging optimised with the trajectory: the propellant masses of every
+  // stage but the last become free parameters p(1), p(2), … (kg, within
+  // ±staging_bound_fraction of nominal, scale = nominal), each stage's
+  // structure stays the nominal fraction ε_i = dropped / propellant of it,
+  // its burn time is nominal (k_i = p_i / t_Q,i, T_i = c_i k_i with the
+  // nominal exhaust speed c_i), and the last stage keeps its motor (thrust,
+  // mass flow) with the propellant the lift-off mass leaves:
+  // m_0 − reference_dry_mass − Σ (1 + ε_i) p_i.
+  bool free_staging = false;
+  double staging_bound_fraction = 0.4;
 };
 
 // Phase layout of a configuration.
@@ -183,6 +220,13 @@ struct PhaseLayout {
   int num_phases() const { return static_cast<int>(stage_of_phase.size()); }
 };
 PhaseLayout phase_layout(const Configuration& c);
+
+// Free staging's design at propellant masses `p` of the stages before the
+// last (kg, in order): every stage's propellant and structure (kg).
+struct StagingDesign {
+  std::vector<double> propellant_kg, structure_kg;
+};
+StagingDesign staging_design(const Configuration& c, const std::vector<double>& p);
 
 // The multi-phase statement. Event times (burnouts, ignition, arrival) are
 // free; their guesses come from the burn times.
