@@ -9,6 +9,7 @@ PACKAGES=(
   libsundials-dev libslicot-dev liblapack-dev
   libtomlplusplus-dev nlohmann-json3-dev libcli11-dev catch2 libbenchmark-dev
   python3 python3-matplotlib
+  libopenmpi-dev openmpi-bin   # vls_sweep on MPI ranks (optional: it builds without)
 )
 
 missing=()

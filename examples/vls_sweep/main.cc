@@ -29,6 +29,7 @@ struct Cli {
   std::string config_name, method, altitudes, inclinations;
   bool quick = false, no_resume = false;
   int max_points = -1;
+  int max_iterations = 0;
 };
 
 // The sweep's settings: built-in defaults, the config file, the command line.
@@ -42,6 +43,12 @@ SweepSettings read_settings(driver::Config& file, const Cli& cli) {
   if (!cli.method.empty()) s.solve.method = cli.method;
   file.read("solver.residual_tolerance", s.solve.residual_tolerance, 1e-12, 1e-3);
   file.read("solver.guess_nodes", s.solve.guess_nodes, 3, 1000);
+  // Warm starts converge in tens of Ipopt iterations; an infeasible point
+  // (beyond the reachable region) would otherwise run Ipopt's restoration
+  // for minutes before the minimum-violation solve takes over.
+  s.solve.direct_max_iterations = 300;
+  file.read("solver.max_iterations", s.solve.direct_max_iterations, 10, 100000);
+  if (cli.max_iterations > 0) s.solve.direct_max_iterations = cli.max_iterations;
   std::string pad = "earth_rotation", branch = "northward";
   file.read("mission.pad_velocity", pad, {"earth_rotation", "mission_tangential"});
   file.read("mission.azimuth_branch", branch, {"northward", "southward"});
@@ -126,6 +133,8 @@ int main(int argc, char** argv) {
   app.add_flag("--quick", cli.quick, "3 x 3 grid around the configuration's target (smoke test)");
   app.add_option("--max-points", cli.max_points, "stop after solving this many points (resume later)")
       ->check(CLI::Range(0, 100000000));
+  app.add_option("--max-iterations", cli.max_iterations, "Ipopt iterations per mesh of a direct solve (default 300)")
+      ->check(CLI::Range(10, 100000));
   app.add_flag("--no-resume", cli.no_resume, "ignore an existing checkpoint and start over");
   if (rank != 0) common.quiet = true;
   const int code = driver::run_driver(app, argc, argv, [&]() -> int {

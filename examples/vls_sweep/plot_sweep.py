@@ -1,7 +1,10 @@
 #!/usr/bin/env python3
 """Margin map of a vls_sweep run: filled contours of margin_kg over
-inclination x altitude from sweep.csv, unreachable points shaded (hatched),
-failed points marked x, unverified points marked o.
+inclination x altitude from sweep.csv, the 0 kg contour in red, a negative
+margin (the orbit is reached, but with less than the reference dry mass:
+the payload does not fit) hatched, unreachable points (no ascent reaches
+the orbit: the solver's minimum-violation evidence) shaded grey and
+hatched, failed points marked x, unverified points marked o.
 
 Usage: plot_sweep.py SWEEP.csv OUT.png [TITLE]
 The PNG is written to a temporary name and renamed.
@@ -46,9 +49,12 @@ def main():
     if len(incs) > 1 and len(alts) > 1 and np.isfinite(margin).sum() >= 4:
         cs = ax.contourf(X, Y, np.ma.masked_invalid(margin), levels=14, cmap="viridis")
         fig.colorbar(cs, ax=ax, label="margin = final mass - reference dry mass (kg)")
-        lines = ax.contour(X, Y, np.ma.masked_invalid(margin), levels=[0.0], colors="red", linewidths=1.5)
-        if lines.allsegs and any(len(s) for s in lines.allsegs[0]):
+        if np.nanmin(margin) < 0.0 < np.nanmax(margin):
+            lines = ax.contour(X, Y, np.ma.masked_invalid(margin), levels=[0.0], colors="red", linewidths=1.5)
             ax.clabel(lines, fmt={0.0: "0 kg"})
+        short = np.where(np.isfinite(margin), (margin < 0).astype(float), 0.0)
+        if short.any() and short.min() < 1.0:
+            ax.contourf(X, Y, short, levels=[0.5, 1.5], colors="none", hatches=["\\\\"])
         if unreachable.any() and unreachable.min() < 1.0:
             ax.contourf(X, Y, unreachable, levels=[0.5, 1.5], colors="none", hatches=["///"])
     else:

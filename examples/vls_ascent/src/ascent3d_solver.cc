@@ -1,5 +1,6 @@
 #include "ascent3d_solver.h"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -130,8 +131,12 @@ Verification3d verification_3d(const Configuration& c, const Mission3d& m, const
 // without them (the cold start, a direct neighbour) the direct solution's
 // estimates start it (the handoff).
 libopt::SolveResult solve_requested(const OcpProblem& problem, const SolveOptions& o, const Guess& guess,
-                                    Ascent3dResult* out, const std::string& from) {
+                                    Ascent3dResult* out, const std::string& from, bool warm) {
   libopt::SolveOptions s = solve_options(o);
+  // The iteration cap (SolveOptions::direct_max_iterations) is for warm
+  // starts, which converge in tens of iterations unless the orbit is out
+  // of reach; a cold start may need thousands.
+  if (!warm) s.direct.max_iterations = std::max(o.direct_max_iterations, DirectOptions{}.max_iterations);
   const bool indirect = o.method == "collocation" || o.method == "shooting";
   if (indirect) s.method = guess.has_costates() ? SolveMethod::kCollocation : SolveMethod::kDirectThenCollocation;
   libopt::SolveResult r = libopt::solve(problem, s, &guess);
@@ -184,6 +189,8 @@ Guess closest_state(const Configuration& c, const Mission3d& m, const SolveOptio
   libopt::SolveOptions s = solve_options(o);
   s.method = SolveMethod::kDirect;
   s.verify.check_resimulation = false;  // the closest point, not its accuracy, is the evidence
+  // Always feasible: no cap (the cap is there to stop infeasible solves early).
+  s.direct.max_iterations = std::max(o.direct_max_iterations, DirectOptions{}.max_iterations);
   const Guess g = fitted(guess, relaxed);
   const libopt::SolveResult d = libopt::solve(relaxed, s, &g);
   count(d, out);
@@ -192,7 +199,9 @@ Guess closest_state(const Configuration& c, const Mission3d& m, const SolveOptio
   const SolveStep step = d.steps.empty() ? SolveStep{} : d.steps.front();
   cl.status = d.trajectory.phases.empty() ? d.status : step.status;
   cl.message = d.trajectory.phases.empty() ? d.message : step.message;
-  cl.converged = cl.status == Status::kConverged;
+  // A mesh whose error estimate would not settle still locates the
+  // closest state far more precisely than kUnreachableMiss.
+  cl.converged = cl.status == Status::kConverged || (cl.status == Status::kMeshLimit && !d.trajectory.phases.empty());
   if (!cl.converged) return Guess{};
   const Eigen::MatrixXd& x = d.trajectory.phases.back().x;
   const Eigen::VectorXd xf = x.col(x.cols() - 1);
@@ -222,7 +231,7 @@ Ascent3dResult solve_strategy(const Configuration& config, const Mission3d& m, c
     say(o, warm_ascent ? "3-D ascent from the warm start" : "3-D ascent from the cold-start guess");
     const libopt::SolveResult r =
         solve_requested(problem, o, warm_ascent ? fitted(warm->guess, problem) : cold, &out,
-                        warm_ascent ? "warm" : "cold");
+                        warm_ascent ? "warm" : "cold", warm_ascent);
     if (feasible(r)) {
       take(config, m, o, problem, r, warm_ascent, &out);
       return out;
@@ -252,7 +261,7 @@ Ascent3dResult solve_strategy(const Configuration& config, const Mission3d& m, c
   // 3. Reachable after all: the ascent from the closest state's solution.
   if (cl.converged) {
     say(o, "the closest state is on the orbit: 3-D ascent from the minimum-violation solution");
-    const libopt::SolveResult r = solve_requested(problem, o, fitted(closest, problem), &out, "from minimum-violation");
+    const libopt::SolveResult r = solve_requested(problem, o, fitted(closest, problem), &out, "from minimum-violation", true);
     if (feasible(r)) {
       take(config, m, o, problem, r, from_warm, &out);
       return out;
@@ -264,7 +273,7 @@ Ascent3dResult solve_strategy(const Configuration& config, const Mission3d& m, c
   // 4. The cold start, when everything so far descended from the warm start.
   if (from_warm) {
     say(o, "warm starts failed; 3-D ascent from the cold-start guess");
-    const libopt::SolveResult r = solve_requested(problem, o, cold, &out, "cold");
+    const libopt::SolveResult r = solve_requested(problem, o, cold, &out, "cold", false);
     if (feasible(r)) {
       take(config, m, o, problem, r, false, &out);
       return out;

@@ -44,6 +44,7 @@ libopt::SolveOptions solve_options(const SolveOptions& o) {
   s.shooting.segments_per_phase = o.shooting_segments;
   s.shooting.threads = o.threads;
   s.direct.nodes = 21;
+  s.direct.max_iterations = o.direct_max_iterations;
   if (o.problem.max_dynamic_pressure_pa > 0) {
     // With a dynamic-pressure cap the optimum has a state-constrained arc
     // whose corners the error estimate resolves only slowly: refinement

@@ -40,6 +40,10 @@ struct SolveOptions {
   int guess_nodes = 11;                 // per phase
   int shooting_segments = 8;            // per phase
   int threads = 1;                      // shooting
+  // Ipopt iterations per mesh of the direct path (DirectOptions's default);
+  // a sweep caps it so that an unreachable point fails in seconds (the
+  // minimum-violation solve then gives the evidence).
+  int direct_max_iterations = 3000;
   libopt::vls::AscentOptions problem;
   // Progress lines (continuation steps, stages of the strategy).
   std::function<void(const std::string&)> progress;

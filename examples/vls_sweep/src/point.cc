@@ -46,6 +46,7 @@ json SweepSettings::identity() const {
           {"method", solve.method},
           {"residual_tolerance", solve.residual_tolerance},
           {"guess_nodes", solve.guess_nodes},
+          {"max_iterations", solve.direct_max_iterations},
           {"pad_velocity", pad_velocity == libopt::vls::PadVelocity::kEarthRotation ? "earth_rotation"
                                                                                      : "mission_tangential"},
           {"azimuth_branch", branch == libopt::vls::AzimuthBranch::kNorthward ? "northward" : "southward"},
