@@ -10,6 +10,7 @@
 
 #include "libopt/relaxation.h"
 #include "libopt/solve.h"
+#include "solve_options.h"
 
 namespace vls_ascent {
 

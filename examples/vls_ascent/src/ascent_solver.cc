@@ -8,6 +8,7 @@
 #include "libopt/problems/vls/guess.h"
 #include "libopt/relaxation.h"
 #include "libopt/solve.h"
+#include "solve_options.h"
 #include "dynamic_pressure.h"
 
 namespace vls_ascent {

@@ -24,11 +24,6 @@
 #include "libopt/problems/vls/ascent.h"
 #include "libopt/status.h"
 
-namespace libopt {
-struct SolveOptions;
-struct SolveResult;
-}  // namespace libopt
-
 namespace vls_ascent {
 
 struct SolveOptions {
@@ -105,11 +100,5 @@ struct AscentResult {
 };
 
 AscentResult solve_ascent(const libopt::vls::Configuration& config, const SolveOptions& options);
-
-// Shared with the 3-D solve (ascent3d_solver.h): the driver's settings as
-// options of libopt::solve (throws std::invalid_argument for an unknown
-// method), and the steps of a solve in words ("direct, then collocation").
-libopt::SolveOptions solve_options(const SolveOptions& options);
-std::string strategy_of(const libopt::SolveResult& result);
 
 }  // namespace vls_ascent
