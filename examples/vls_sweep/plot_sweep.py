@@ -68,7 +68,12 @@ def main():
     if unverified:
         ax.scatter(*zip(*unverified), marker="o", facecolors="none", edgecolors="orange", label="unverified")
     if ua or failed or unverified:
-        ax.legend(fontsize=8, loc="upper right")
+        ax.legend(fontsize=8, loc="best")
+    # A little room so that markers on the grid's edge stay visible.
+    pad_i = 0.02 * (incs[-1] - incs[0] or 1.0)
+    pad_a = 0.02 * (alts[-1] - alts[0] or 1.0)
+    ax.set_xlim(incs[0] - pad_i, incs[-1] + pad_i)
+    ax.set_ylim(alts[0] - pad_a, alts[-1] + pad_a)
     ax.set_xlabel("inclination (deg)")
     ax.set_ylabel("target altitude (km)")
     ax.set_title(title, fontsize=10)
