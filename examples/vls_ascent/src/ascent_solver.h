@@ -25,11 +25,6 @@
 #include "libopt/problems/vls/ascent.h"
 #include "libopt/status.h"
 
-namespace libopt {
-struct SolveOptions;
-struct SolveResult;
-}  // namespace libopt
-
 namespace vls_ascent {
 
 struct SolveOptions {
@@ -41,6 +36,10 @@ struct SolveOptions {
   int guess_nodes = 11;                 // per phase
   int shooting_segments = 8;            // per phase
   int threads = 1;                      // shooting
+  // Ipopt iterations per mesh of the direct path (DirectOptions's default);
+  // a sweep caps it so that an unreachable point fails in seconds (the
+  // minimum-violation solve then gives the evidence).
+  int direct_max_iterations = 3000;
   libopt::vls::AscentOptions problem;
   // Progress lines (continuation steps, stages of the strategy).
   std::function<void(const std::string&)> progress;
@@ -103,11 +102,5 @@ struct AscentResult {
 };
 
 AscentResult solve_ascent(const libopt::vls::Configuration& config, const SolveOptions& options);
-
-// Shared with the 3-D solve (ascent3d_solver.h): the driver's settings as
-// options of libopt::solve (throws std::invalid_argument for an unknown
-// method), and the steps of a solve in words ("direct, then collocation").
-libopt::SolveOptions solve_options(const SolveOptions& options);
-std::string strategy_of(const libopt::SolveResult& result);
 
 }  // namespace vls_ascent
