@@ -34,11 +34,14 @@ add_subdirectory(solvers)
 add_subdirectory(problems)
 
 if(LIBOPT_BUILD_EXAMPLES OR LIBOPT_BUILD_TESTS OR LIBOPT_BUILD_BENCHMARKS)
-  # Driver support (examples/common); the tests and the harness use it too.
+  # Command-line program support (driver/: CLI options, TOML config
+  # checking, atomic output files, JSON/CSV, plots), shared by the drivers
+  # in examples/, the benchmark harness and the tests; not installed.
   find_package(tomlplusplus REQUIRED)
   find_package(nlohmann_json 3 REQUIRED)
   find_package(CLI11 2 REQUIRED CONFIG)
   find_package(Threads REQUIRED)
+  add_subdirectory(driver)
   add_subdirectory(examples)
 endif()
 if(LIBOPT_BUILD_BENCHMARKS)

@@ -1,4 +1,4 @@
-# libFuzzer harnesses for the drivers' config loader (examples/common) and
+# libFuzzer harnesses for the drivers' config loader (driver/) and
 # each driver's settings parser. A project of its own, not part of the main
 # build: it needs clang++ (-fsanitize=fuzzer). scripts/fuzz.sh configures,
 # builds and runs it:

@@ -2,7 +2,7 @@
 # with a warm-up, and reports medians and spreads (not part of the tests'
 # pass/fail; a smoke test runs --quick). See benchmarks/README.md.
 libopt_require("benchmark harness libopt_bench" libopt::riccati libopt::collocation libopt::shooting
-  libopt::direct libopt::solve stage_mass_cases)
+  libopt::direct libopt::solve libopt::nlopt libopt::stage_mass)
 add_executable(libopt_bench
   main.cc
   report.cc
@@ -15,9 +15,6 @@ add_executable(libopt_bench
   scipy_cases.cc)
 target_compile_definitions(libopt_bench PRIVATE
   LIBOPT_SCIPY_ORBIT_SCRIPT="${PROJECT_SOURCE_DIR}/benchmarks/scipy/orbit_transfer_solve_bvp.py")
-# examples/ on the path for "stage_mass/cases.h": the stage_mass driver's
-# header has the same file name as this harness's cases.h.
-target_include_directories(libopt_bench PRIVATE ${PROJECT_SOURCE_DIR}/examples)
-target_link_libraries(libopt_bench PRIVATE libopt::solve libopt::vls stage_mass_cases libopt::orbit_raising
+target_link_libraries(libopt_bench PRIVATE libopt::solve libopt::vls libopt::stage_mass libopt::nlopt libopt::orbit_raising
   libopt::lqr libopt::riccati libopt::collocation libopt::shooting libopt::direct libopt_driver nlohmann_json::nlohmann_json
   Threads::Threads)

@@ -1,12 +1,14 @@
 // Stage-mass optimisation (Tewari 8.5, 8.6): the Lagrange closed form (the
-// reference), Tewari's sweep, and the staging NLP through NLopt, as the
-// stage_mass driver runs them.
+// reference), Tewari's sweep, and the staging NLP through NLopt with the
+// stage-mass module's active-bound strategy, as the stage_mass driver runs them.
 #include <cmath>
 
 #include "cases.h"
+#include "libopt/problems/stage_mass/designs.h"
 #include "libopt/problems/stage_mass/lagrange.h"
+#include "libopt/problems/stage_mass/staging_nlp_solve.h"
 #include "libopt/problems/stage_mass/sweep.h"
-#include "stage_mass/cases.h"  // the driver's designs and NLopt staging (not this harness's cases.h)
+#include "libopt/solvers/nlopt_minimize.h"
 
 namespace bench {
 
@@ -17,6 +19,25 @@ namespace {
 
 // The objective is the total payload ratio λ_T (maximised); the residual
 // the relative miss of the Δv equation, the problem's one constraint.
+// The stage_mass driver's NLopt settings: tight enough for 1e-8 on λ.
+StagingSolution solve_by_nlopt(const StagingProblem& p) {
+  libopt::NloptOptions options;
+  options.ftol_rel = 1e-15;
+  options.xtol_rel = 1e-12;
+  options.max_evaluations = 500;
+  options.feasibility_tolerance = 1e-11;
+  auto solver = [&](const libopt::stage_mass::StagingNlp& nlp, const Eigen::VectorXd& x0) {
+    const libopt::NloptResult a = libopt::nlopt_minimize(nlp.statement(), x0, options);
+    libopt::stage_mass::StagingNlpRun run;
+    run.status = a.summary.usable() ? libopt::Status::kConverged : a.summary.status;
+    run.message = a.summary.brief_report();
+    run.x = a.x;
+    run.evaluations = a.summary.evaluations;
+    return run;
+  };
+  return libopt::stage_mass::solve_staging_nlp(p, solver).solution;
+}
+
 Outcome outcome_of(const StagingProblem& p, const StagingSolution& s) {
   Outcome o;
   o.converged = s.usable();
@@ -28,7 +49,7 @@ Outcome outcome_of(const StagingProblem& p, const StagingSolution& s) {
   return o;
 }
 
-std::vector<Case> design_cases(const stage_mass_driver::DesignCase& d) {
+std::vector<Case> design_cases(const libopt::stage_mass::StagingDesign& d) {
   const std::string problem = "stage_mass_" + d.name;
   const std::string reference = problem + "/lagrange";
   const StagingProblem p = d.problem;
@@ -36,11 +57,7 @@ std::vector<Case> design_cases(const stage_mass_driver::DesignCase& d) {
       {problem, "lagrange", 1, reference,
        [=]() { return outcome_of(p, libopt::stage_mass::solve_lagrange(p).solution); }},
       {problem, "nlopt", 1, reference,
-       [=]() {
-         return outcome_of(p, stage_mass_driver::solve_nlopt_staging(
-                                  p, stage_mass_driver::default_staging_nlopt_options())
-                                  .solution);
-       }},
+       [=]() { return outcome_of(p, solve_by_nlopt(p)); }},
       {problem, "sweep", 1, reference,
        [=]() { return outcome_of(p, libopt::stage_mass::solve_sweep(p).solution); }},
   };
@@ -50,7 +67,7 @@ std::vector<Case> design_cases(const stage_mass_driver::DesignCase& d) {
 
 std::vector<Case> staging_cases(bool quick) {
   std::vector<Case> cases;
-  for (const stage_mass_driver::DesignCase& d : stage_mass_driver::default_designs()) {
+  for (const libopt::stage_mass::StagingDesign& d : libopt::stage_mass::tewari_designs()) {
     // --quick: the three-stage design only (it has an active bound, λ_1 = 1).
     if (quick && d.name != "tewari_8_6") continue;
     for (Case& c : design_cases(d)) cases.push_back(std::move(c));

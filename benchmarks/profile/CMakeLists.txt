@@ -2,4 +2,4 @@
 # that a sampling profiler (perf record) sees only that path. See
 # benchmarks/README.md.
 add_executable(direct_profile direct_profile.cc)
-target_link_libraries(direct_profile PRIVATE vls_ascent_lib libopt::orbit_raising libopt::direct)
+target_link_libraries(direct_profile PRIVATE libopt::solve libopt::vls libopt::orbit_raising libopt::direct)

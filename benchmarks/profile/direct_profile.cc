@@ -7,8 +7,10 @@
 #include <string>
 #include <vector>
 
-#include "ascent_solver.h"
 #include "libopt/problems/orbit_raising.h"
+#include "libopt/problems/vls/ascent.h"
+#include "libopt/problems/vls/guess.h"
+#include "libopt/solve.h"
 #include "libopt/solvers/direct.h"
 
 using namespace libopt;
@@ -29,13 +31,18 @@ void orbit() {
               r.summary.refinements, r.summary.mesh_nodes, r.summary.wall_time_s);
 }
 
+// The VLS thesis ascent by the direct path from its cold-start guess, as
+// the vls_ascent driver's --method direct runs it (verification included).
 void vls_thesis() {
-  vls_ascent::SolveOptions o;
-  o.method = "direct";
-  const vls_ascent::AscentResult r = vls_ascent::solve_ascent(vls::named_configuration("thesis"), o);
+  const vls::Configuration c = vls::named_configuration("thesis");
+  const OcpProblem problem = vls::make_problem(c);
+  const Guess guess = vls::cold_start_guess(c, problem);
+  SolveOptions o;
+  o.method = SolveMethod::kDirect;
+  const SolveResult r = solve(problem, o, &guess);
   const auto& p = r.trajectory.phases.back();
   std::printf("vls: %s m_f = %.7f, %d iterations, %.4f s\n", to_string(r.status).c_str(),
-              p.x(4, p.x.cols() - 1), r.iterations, r.wall_time_s);
+              p.x(4, p.x.cols() - 1), r.iterations(), r.wall_time_s);
 }
 
 }  // namespace

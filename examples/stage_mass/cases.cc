@@ -7,8 +7,6 @@
 namespace stage_mass_driver {
 
 using libopt::Status;
-using libopt::stage_mass::kStandardGravity;
-using libopt::stage_mass::StagingProblem;
 using libopt::stage_mass::StagingSolution;
 
 TradeoffCase table1_case() {
@@ -45,15 +43,7 @@ TradeoffReport run_tradeoff(const TradeoffCase& c) {
   return r;
 }
 
-std::vector<DesignCase> default_designs() {
-  const double ve1 = 200 * kStandardGravity;  // solid first stage, I_sp = 200 s
-  return {
-      {"tewari_8_5_beta2_1_5", StagingProblem{{ve1, 1.5 * ve1}, {0.07, 0.05}, 9500.0, 5000.0}},
-      {"tewari_8_5_beta2_1_75", StagingProblem{{ve1, 1.75 * ve1}, {0.07, 0.05}, 9500.0, 5000.0}},
-      {"tewari_8_6",
-       StagingProblem{{ve1, 1.5 * ve1, 1.75 * ve1}, {0.07, 0.05, 0.05}, 9500.0, 5000.0}},
-  };
-}
+std::vector<DesignCase> default_designs() { return libopt::stage_mass::tewari_designs(); }
 
 const std::vector<std::string>& all_methods() {
   static const std::vector<std::string> methods = {"sweep", "nlopt", "lagrange"};

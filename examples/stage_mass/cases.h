@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "libopt/problems/stage_mass/designs.h"
 #include "libopt/problems/stage_mass/lagrange.h"
 #include "libopt/problems/stage_mass/optimality.h"
 #include "libopt/problems/stage_mass/sweep.h"
@@ -40,10 +41,7 @@ TradeoffReport run_tradeoff(const TradeoffCase& c);
 
 // ---- Optimal staging designs ----
 
-struct DesignCase {
-  std::string name;
-  libopt::stage_mass::StagingProblem problem;
-};
+using DesignCase = libopt::stage_mass::StagingDesign;
 // Tewari 8.5 (β2 = 1.5 and 1.75) and 8.6: 5000 kg, 9.5 km/s.
 std::vector<DesignCase> default_designs();
 

@@ -1,10 +1,9 @@
 #pragma once
-// The staging NLP (libopt::stage_mass::StagingNlp) solved by the generic
-// NLopt adapter: the full problem with bounds 0 < λ ≤ 1 first; stages that
-// end on λ = 1 are reported as active bounds and the reduced problem (those
-// stages removed) is solved again.
+// The staging NLP solved by the generic NLopt adapter through the stage-mass
+// module's active-bound strategy (libopt/problems/stage_mass/staging_nlp_solve.h),
+// keeping NLopt's summaries for the driver's report.
 
-#include "libopt/problems/stage_mass/staging_nlp.h"
+#include "libopt/problems/stage_mass/staging_nlp_solve.h"
 #include "libopt/solvers/nlopt_minimize.h"
 
 namespace stage_mass_driver {

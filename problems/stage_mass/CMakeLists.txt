@@ -7,6 +7,8 @@ libopt_add_module(stage_mass
     src/tradeoff.cc
     src/staging_problem.cc
     src/staging_nlp.cc
+    src/staging_nlp_solve.cc
+    src/designs.cc
     src/scalar_root.cc
     src/optimality.cc
     src/lagrange.cc

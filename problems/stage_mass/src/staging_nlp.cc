@@ -29,6 +29,17 @@ StagingNlp::StagingNlp(StagingProblem problem, std::vector<int> fixed_at_one,
   }
 }
 
+SmoothNlp StagingNlp::statement() const {
+  SmoothNlp nlp;
+  nlp.objective = [this](const Eigen::VectorXd& x, Eigen::VectorXd* g) { return objective(x, g); };
+  nlp.equalities.push_back(
+      {"delta_v", [this](const Eigen::VectorXd& x, Eigen::VectorXd* g) { return delta_v_constraint(x, g); },
+       1e-13});
+  nlp.lower = lower_bounds();
+  nlp.upper = upper_bounds();
+  return nlp;
+}
+
 std::vector<double> StagingNlp::full_lambda(const Eigen::VectorXd& x) const {
   std::vector<double> reduced(x.data(), x.data() + x.size());
   return expand_lambda(reduced, fixed_, problem_.stages());

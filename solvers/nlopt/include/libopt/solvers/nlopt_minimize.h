@@ -15,27 +15,14 @@
 #include <Eigen/Core>
 
 #include "libopt/logging.h"
+#include "libopt/smooth_nlp.h"
 #include "libopt/status.h"
 
 namespace libopt {
 
-// A smooth function of x; fills *gradient (resized by the caller to x.size())
-// when gradient is not null.
-using SmoothFunction = std::function<double(const Eigen::VectorXd& x, Eigen::VectorXd* gradient)>;
-
-struct NloptConstraint {
-  std::string name;          // used in reports ("delta_v", ...)
-  SmoothFunction function;
-  double tolerance = 1e-12;  // NLopt's constraint tolerance for this function
-};
-
-struct NloptProblem {
-  SmoothFunction objective;
-  std::vector<NloptConstraint> equalities;    // c(x) = 0
-  std::vector<NloptConstraint> inequalities;  // d(x) ≤ 0
-  Eigen::VectorXd lower;                      // empty: no lower bounds
-  Eigen::VectorXd upper;                      // empty: no upper bounds
-};
+// The problem statement is the solver-neutral libopt::SmoothNlp.
+using NloptConstraint = SmoothConstraint;
+using NloptProblem = SmoothNlp;
 
 enum class NloptAlgorithm {
   kSlsqp,                // NLOPT_LD_SLSQP: sequential quadratic programming (Kraft)

@@ -11,6 +11,7 @@
 #include <Eigen/Core>
 
 #include "libopt/problems/stage_mass/staging_problem.h"
+#include "libopt/smooth_nlp.h"
 
 namespace libopt {
 namespace stage_mass {
@@ -37,6 +38,10 @@ class StagingNlp {
   double objective(const Eigen::VectorXd& x, Eigen::VectorXd* gradient) const;
   // (Δv(λ) − Δv_required) / Δv_required: zero on the constraint.
   double delta_v_constraint(const Eigen::VectorXd& x, Eigen::VectorXd* gradient) const;
+
+  // The NLP in the solver-neutral form (libopt/smooth_nlp.h); its functions
+  // refer to this object, which must outlive it.
+  SmoothNlp statement() const;
 
   Eigen::VectorXd lower_bounds() const;  // small positive: λ = 0 is a vehicle of infinite mass
   Eigen::VectorXd upper_bounds() const;  // 1: the stage vanishes

@@ -1,4 +1,7 @@
-# Driver support shared by every command-line program (not installed).
+# libopt_driver: support for command-line programs built on libopt (the
+# drivers in examples/, the benchmark harness libopt_bench): common options
+# and exit codes, strict TOML configs, atomic output directories, plots.
+# Not installed.
 add_library(libopt_driver STATIC
   src/config.cc
   src/config_guard.cc
