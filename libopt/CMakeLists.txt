@@ -12,6 +12,7 @@ add_library(libopt_core
   src/relaxation.cc
   src/guess.cc
   src/arc_structure.cc
+  src/multi_arc.cc
 )
 add_library(libopt::core ALIAS libopt_core)
 set_target_properties(libopt_core PROPERTIES EXPORT_NAME core OUTPUT_NAME libopt_core)

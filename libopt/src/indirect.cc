@@ -26,6 +26,15 @@ IndirectMpbvp::IndirectMpbvp(OcpProblem statement, IndirectOptions options)
           std::to_string(nv) + "; the indirect path holds at most " +
           std::to_string(kMaxPhaseVariables) + " (solve_direct has no limit)");
   }
+  if (!options_.control_laws.empty()) {
+    if (static_cast<int>(options_.control_laws.size()) != problem.num_phases())
+      throw std::invalid_argument("invalid options: control_laws must have one entry per phase (null: minimum of H)");
+    for (const auto& law : options_.control_laws)
+      if (law && !problem.free_parameters().empty())
+        throw std::invalid_argument(
+            "invalid options: control laws (multi-arc formulations) cannot be combined with free static "
+            "parameters; fix the parameters or solve the direct path");
+  }
   for (int k = 0; k < problem.num_phases(); ++k) phases_.emplace_back(problem, k);
   for (int e = 0; e < problem.num_events(); ++e) events_.emplace_back(problem, e);
   // Linkage dimensions must match the phases they join.
@@ -98,12 +107,16 @@ bool IndirectMpbvp::rhs(int k, double tau, const Eigen::Ref<const Eigen::VectorX
   // Column of free parameter j in w = (x, u, t, p).
   auto pc = [&](int j) { return n + m + 1 + free_[j]; };
 
-  const ControlSolution c = solve_control(k, t, x, lambda);
+  const bool derivatives = dF_dy || dF_dp;
+  // A prescribed control law (multi-arc arcs) brings its own derivatives.
+  const ControlLaw* law = control_law(k);
+  thread_local Eigen::MatrixXd du_law;
+  const ControlSolution c = law ? law_control(k, t, x, lambda, derivatives ? &du_law : nullptr)
+                                : solve_control(k, t, x, lambda);
   if (!c.ok) {
     if (error) *error = "phase " + std::to_string(k) + " at tau=" + std::to_string(tau) + ": " + c.error;
     return false;
   }
-  const bool derivatives = dF_dy || dF_dp;
   thread_local PhaseWeights weights;
   weights.running_cost = 1.0;
   weights.dynamics = lambda;
@@ -165,6 +178,11 @@ bool IndirectMpbvp::rhs(int k, double tau, const Eigen::Ref<const Eigen::VectorX
       for (int j = 0; j < q; ++j) Up(free[a], j) = sol(a, 2 * n + 1 + j);
     }
   }
+  if (law) {
+    Ux = du_law.leftCols(n);
+    Ul = du_law.middleCols(n, n);
+    Ut = du_law.col(2 * n);
+  }
   const auto Sxx = S.topLeftCorner(n, n);
   const auto Sxu = S.block(0, n, n, m);
   const auto Sxt = S.block(0, n + m, n, 1);
@@ -224,7 +242,9 @@ bool IndirectMpbvp::hamiltonian_at(int k, double t, const Eigen::VectorXd& x,
                                    Eigen::RowVectorXd* dH_dp, std::string* error) const {
   const ScaledPhase& sp = phases_[k];
   const int n = sp.num_states(), m = sp.num_controls();
-  const ControlSolution c = solve_control(k, t, x, lambda);
+  const ControlLaw* law = control_law(k);
+  Eigen::MatrixXd du;
+  const ControlSolution c = law ? law_control(k, t, x, lambda, &du) : solve_control(k, t, x, lambda);
   if (!c.ok) {
     if (error) *error = "phase " + std::to_string(k) + " at its end: " + c.error;
     return false;
@@ -242,6 +262,14 @@ bool IndirectMpbvp::hamiltonian_at(int k, double t, const Eigen::VectorXd& x,
   *dH_dx = Hw.head(n);
   *f = e.f;
   *dH_dt = Hw(n + m);
+  if (law) {
+    // No envelope theorem for a prescribed control: dH = H_z + H_u du/dz
+    // (H_u = 0 on a singular arc at the solution; not at the iterates).
+    const Eigen::RowVectorXd Hu = Hw.segment(n, m);
+    *dH_dx += Hu * du.leftCols(n);
+    *f += (Hu * du.middleCols(n, n)).transpose();
+    *dH_dt += Hu.dot(du.col(2 * n));
+  }
   dH_dp->resize(num_free_parameters());
   for (int j = 0; j < num_free_parameters(); ++j) (*dH_dp)(j) = Hw(n + m + 1 + free_[j]);
   return true;
@@ -390,6 +418,37 @@ bool IndirectMpbvp::boundary(const std::vector<Eigen::VectorXd>& ya,
     }
   }
   return true;
+}
+
+const ControlLaw* IndirectMpbvp::control_law(int phase) const {
+  return options_.control_laws.empty() ? nullptr : options_.control_laws[phase].get();
+}
+
+ControlSolution IndirectMpbvp::law_control(int phase, double t, const Eigen::VectorXd& x,
+                                           const Eigen::VectorXd& lambda, Eigen::MatrixXd* du) const {
+  const ScaledPhase& sp = phases_[phase];
+  const int m = sp.num_controls();
+  ControlSolution out;
+  std::string why;
+  if (!control_law(phase)->evaluate(t, x, lambda, out.u, du, &why)) {
+    out.status = ControlStatus::kNotConverged;
+    out.error = control_law(phase)->name() + " control: " + why;
+    if (out.u.size() != m) out.u = Eigen::VectorXd::Zero(m);
+    return out;
+  }
+  PhaseEvaluation e;
+  sp.evaluate(t, x, out.u, DerivativeOrder::kValue, PhaseVariables::kAll, nullptr, &e);
+  if (!e.finite) {
+    out.status = ControlStatus::kNotFinite;
+    out.error = "dynamics or running cost returned NaN/Inf (at the " + control_law(phase)->name() + " control)";
+    return out;
+  }
+  out.H = e.L + lambda.dot(e.f);
+  out.Huu = Eigen::MatrixXd::Zero(m, m);
+  out.at_bound.assign(m, true);
+  out.ok = true;
+  out.status = ControlStatus::kSolved;
+  return out;
 }
 
 std::string IndirectMpbvp::residual_name(int row) const {

@@ -287,6 +287,7 @@ std::string to_string(ControlStatus status) {
 
 ControlSolution IndirectMpbvp::solve_control(int phase, double t, const Eigen::VectorXd& x,
                                              const Eigen::VectorXd& lambda) const {
+  if (control_law(phase)) return law_control(phase, t, x, lambda, nullptr);  // multi-arc arcs
   const ScaledPhase& sp = phases_[phase];
   const PhaseOptions& po = problem_.phase_options(phase);
   const ControlSolveOptions& options = options_.control;

@@ -76,8 +76,28 @@ struct ControlSolveOptions {
   double flat_tolerance = 1e-12;
 };
 
+// A control prescribed as a function of the state and costate, replacing
+// the minimisation of H̃ in one phase: the arcs of a multi-arc formulation
+// (libopt/multi_arc.h) prescribe a control on its bound, or the singular
+// control solved from the switching function's derivatives. The MPBVP's
+// Jacobians use its derivatives, exactly as they use du*/dz of the
+// minimisation elsewhere.
+class ControlLaw {
+ public:
+  virtual ~ControlLaw() = default;
+  // u at (t̃, x̃, λ̃) of the phase (scaled variables) and, when `du` is set,
+  // du/d(x̃, λ̃, t̃) (controls × (2 n + 1)). False with a message on failure.
+  virtual bool evaluate(double t, const Eigen::VectorXd& x, const Eigen::VectorXd& lambda,
+                        Eigen::VectorXd& u, Eigen::MatrixXd* du, std::string* error) const = 0;
+  // For reports: "upper bound", "singular", ...
+  virtual std::string name() const = 0;
+};
+
 struct IndirectOptions {
   ControlSolveOptions control;
+  // Per phase (empty, or null entries: the minimum of H̃). Phases with a law
+  // may not be combined with free static parameters.
+  std::vector<std::shared_ptr<const ControlLaw>> control_laws;
 };
 
 // Outcome of the control solve at one point.
@@ -152,9 +172,14 @@ class IndirectMpbvp final : public Mpbvp {
   // Scaled time of `event` given P.
   double scaled_event_time(int event, const Eigen::VectorXd& parameters) const;
 
-  // Minimises H̃ at one point of phase k (scaled variables).
+  // Minimises H̃ at one point of phase k (scaled variables); in a phase
+  // with a ControlLaw, the law's control (every control counted at_bound:
+  // no H̃_uu condition applies to it).
   ControlSolution solve_control(int phase, double t, const Eigen::VectorXd& x,
                                 const Eigen::VectorXd& lambda) const;
+  // The phase's control law, or null.
+  const ControlLaw* control_law(int phase) const;
+  const IndirectOptions& options() const { return options_; }
 
   // Builds an MPBVP guess from physical state guesses, constant scaled
   // costate guesses, event-time guesses from the problem and ν̃ = 0.
@@ -172,6 +197,9 @@ class IndirectMpbvp final : public Mpbvp {
   };
   // Phase-k Hamiltonian, its gradient in (x̃, λ̃, t̃) and f̃ at the optimal control.
   // dH_dp: ∂H̃/∂p̃ of the free parameters (envelope theorem).
+  // The law's control at one point as a ControlSolution (du: its derivatives).
+  ControlSolution law_control(int phase, double t, const Eigen::VectorXd& x,
+                              const Eigen::VectorXd& lambda, Eigen::MatrixXd* du) const;
   bool hamiltonian_at(int phase, double t, const Eigen::VectorXd& x, const Eigen::VectorXd& lambda,
                       double* H, Eigen::RowVectorXd* dH_dx, Eigen::VectorXd* f, double* dH_dt,
                       Eigen::RowVectorXd* dH_dp, std::string* error) const;

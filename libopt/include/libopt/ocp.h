@@ -121,6 +121,8 @@ class OcpProblem {
   int num_phases() const { return static_cast<int>(phases_.size()); }
   int num_events() const { return num_phases() + 1; }
   const PhaseModel& phase(int k) const { return *phases_[k].model; }
+  // The shared phase statement itself (to reuse it, e.g. libopt/multi_arc.h).
+  const std::shared_ptr<const PhaseModel>& phase_model(int k) const { return phases_[k].model; }
   const PhaseOptions& phase_options(int k) const { return phases_[k].options; }
   int num_states(int k) const { return phases_[k].model->num_states(); }
   int num_controls(int k) const { return phases_[k].model->num_controls(); }
