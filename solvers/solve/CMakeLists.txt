@@ -22,3 +22,7 @@ libopt_add_module(solve
   PUBLIC_LIBS ${_solve_libs}
   PRIVATE_LIBS nlohmann_json::nlohmann_json)
 target_compile_definitions(libopt_solve PRIVATE ${_solve_defs})
+# Solves on a detected control structure: needs both paths.
+if(TARGET libopt_direct AND TARGET libopt_collocation AND TARGET libopt_shooting AND TARGET libopt_continuation)
+  target_sources(libopt_solve PRIVATE src/multi_arc_solve.cc)
+endif()
