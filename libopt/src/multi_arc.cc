@@ -165,6 +165,18 @@ std::vector<ArcPlan> arc_plans(const std::vector<Arc>& arcs, const OcpProblem& p
       structured = structured || a.kind != ArcKind::kInterior;
     }
     if (!structured) continue;
+    // A bound arc between two singular arcs is the direct solution's
+    // chattering on one singular arc, not an arc of the optimum: merged.
+    for (size_t i = 1; i + 1 < plan.kinds.size();) {
+      if (plan.kinds[i - 1] == ArcKind::kSingular && plan.kinds[i + 1] == ArcKind::kSingular &&
+          is_bang(plan.kinds[i])) {
+        plan.kinds.erase(plan.kinds.begin() + static_cast<long>(i), plan.kinds.begin() + static_cast<long>(i) + 2);
+        plan.switching_times.erase(plan.switching_times.begin() + static_cast<long>(i) - 1,
+                                   plan.switching_times.begin() + static_cast<long>(i) + 1);
+      } else {
+        ++i;
+      }
+    }
     if (problem.num_controls(k) != 1) {
       if (why) *why += "phase " + std::to_string(k) + " has several controls (multi-arc needs one); ";
       continue;

@@ -58,7 +58,9 @@ struct ArcPlan {
 
 // The arc plans of a detected structure (libopt/arc_structure.h): every
 // phase whose control has a bound or singular arc (phases with several
-// controls are left out, with a line in *why when it is given).
+// controls are left out, with a line in *why when it is given). A bound arc
+// between two singular arcs is taken for the direct solution's chattering
+// on one singular arc (a coarse mesh rings onto the bound) and merged.
 std::vector<ArcPlan> arc_plans(const std::vector<Arc>& arcs, const OcpProblem& problem, std::string* why = nullptr);
 
 // What the switching-function checks of a solved multi-arc trajectory found
