@@ -13,6 +13,12 @@ using namespace multi_arc_test;
 
 namespace {
 
+Eigen::VectorXd vec2(double a, double b) {
+  Eigen::VectorXd v(2);
+  v << a, b;
+  return v;
+}
+
 OcpProblem min_time_problem() {
   OcpProblem ocp;
   PhaseOptions o;
@@ -20,8 +26,8 @@ OcpProblem min_time_problem() {
   o.control_lower = Eigen::VectorXd::Constant(1, -1.0);
   o.control_upper = Eigen::VectorXd::Constant(1, 1.0);
   ocp.add_phase(make_phase(DoubleIntegrator{}), o);
-  ocp.set_event(0, make_event(FixedState{Eigen::Vector2d(1.0, 0.0), true}), EventTime::fixed(0.0));
-  ocp.set_event(1, make_event(FixedState{Eigen::Vector2d(0.0, 0.0), false}), EventTime::free_time(2.6, 0.1, 10.0));
+  ocp.set_event(0, make_event(FixedState{vec2(1.0, 0.0), true}), EventTime::fixed(0.0));
+  ocp.set_event(1, make_event(FixedState{vec2(0.0, 0.0), false}), EventTime::free_time(2.6, 0.1, 10.0));
   return ocp;
 }
 
