@@ -1,5 +1,6 @@
 #include "libopt/guess.h"
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 
@@ -120,8 +121,12 @@ OcpProblem Guess::apply_to(const OcpProblem& problem) const {
     out.set_event_time(e, time);
   }
   const std::vector<int> free = problem.free_parameters();
-  for (size_t i = 0; i < free.size() && static_cast<Eigen::Index>(i) < free_parameters.size(); ++i)
-    out.set_parameter_value(free[i], free_parameters(static_cast<Eigen::Index>(i)));
+  // Clamped into the bounds like the times: a solver's value at a bound may
+  // lie outside it by its own tolerance (Ipopt relaxes bounds by 1e-8).
+  for (size_t i = 0; i < free.size() && static_cast<Eigen::Index>(i) < free_parameters.size(); ++i) {
+    const ParameterSpec& s = problem.parameter(free[i]);
+    out.set_parameter_value(free[i], std::min(std::max(free_parameters(static_cast<Eigen::Index>(i)), s.lower), s.upper));
+  }
   return out;
 }
 
@@ -145,6 +150,11 @@ Guess to_guess(const OcpProblem& problem, const OcpTrajectory& trajectory) {
     g.phases.push_back(std::move(gp));
   }
   g.event_times = trajectory.event_times;
+  // A phase that collapsed to zero length may end a rounding error before it
+  // starts (a direct solution's t_{k+1} ≥ t_k holds to the NLP's tolerance):
+  // keep the times non-decreasing so that the guess validates.
+  for (Eigen::Index e = 1; e < g.event_times.size(); ++e)
+    g.event_times(e) = std::max(g.event_times(e), g.event_times(e - 1));
   if (static_cast<int>(trajectory.nu.size()) == problem.num_events()) g.nu = trajectory.nu;
   const std::vector<int> free = problem.free_parameters();
   if (!free.empty() && trajectory.parameters.size() == problem.num_parameters()) {

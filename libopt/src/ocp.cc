@@ -62,6 +62,11 @@ void OcpProblem::set_parameter_value(int index, double value) {
   parameter_specs_[index].value = value;
 }
 
+void OcpProblem::fix_parameter(int index, double value) {
+  set_parameter_value(index, value);
+  parameter_specs_[index].kind = ParameterKind::kFixed;
+}
+
 std::string OcpProblem::parameter_name(int i) const {
   const std::string& name = parameter_specs_[i].name;
   return name.empty() ? "p" + std::to_string(i) : name;

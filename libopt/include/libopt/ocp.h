@@ -115,6 +115,9 @@ class OcpProblem {
   void set_parameters(const Eigen::VectorXd& values);
   // Sets the value of parameter i (e.g. a homotopy step, a free parameter's guess).
   void set_parameter_value(int index, double value);
+  // Makes parameter i fixed problem data at `value` (e.g. a free parameter
+  // held at an active bound, or at a perturbed value for a sensitivity check).
+  void fix_parameter(int index, double value);
   void set_time_scale(double s) { time_scale_ = s; }
   void set_cost_scale(double s) { cost_scale_ = s; }
 

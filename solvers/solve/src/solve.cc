@@ -12,6 +12,7 @@
 #include "indirect_steps.h"
 #include "libopt/arc_structure.h"
 #include "libopt/indirect.h"
+#include "libopt/parameter_analysis.h"
 
 namespace libopt {
 
@@ -204,6 +205,7 @@ struct Attempts {
   Run& run;
   SolveResult* result;
   bool have = false;
+  std::vector<int> held;  // of the indirect candidate last offered
   Status last_status = Status::kSolverFailure;
   std::string last_message;
   // The control structure the direct solution shows (bang, singular,
@@ -216,7 +218,9 @@ struct Attempts {
   }
   // Verifies a candidate; true when it is verified (the strategy is done).
   bool offer(const std::string& method, OcpTrajectory trajectory, double objective) {
-    return accept(problem, method, std::move(trajectory), objective, run.options().verify, run, result, &have);
+    const bool ok = accept(problem, method, std::move(trajectory), objective, run.options().verify, run, result, &have);
+    if (result->method == method) result->held_parameters = method == "direct" ? std::vector<int>{} : held;
+    return ok;
   }
 };
 
@@ -239,21 +243,33 @@ void run_strategy(const OcpProblem& stated, const Guess& guess, Attempts& a) {
   const bool from_guess = method == SolveMethod::kCollocation || method == SolveMethod::kShooting ||
                           (method == SolveMethod::kAuto && guess.has_costates());
   if (from_guess && bvp) {
-    IndirectOutcome c = run_collocation(*bvp, to_mpbvp_guess(*bvp, guess), run.options(), "collocation");
+    // Free parameters the guess has at a bound are held there.
+    const std::vector<HeldParameter> held = parameters_at_bounds(stated);
+    const IndirectMpbvp* use = bvp.get();
+    std::unique_ptr<IndirectMpbvp> held_bvp;
+    const OcpProblem held_problem = hold_parameters(stated, held);
+    const Guess held_guess = without_held(stated, guess, held);
+    if (!held.empty()) {
+      held_bvp = std::make_unique<IndirectMpbvp>(held_problem);
+      use = held_bvp.get();
+      run.say("indirect", describe(stated, held) + " (the guess's value)");
+    }
+    for (const HeldParameter& h : held) a.held.push_back(h.index);
+    IndirectOutcome c = run_collocation(*use, to_mpbvp_guess(*use, held_guess), run.options(), "collocation");
     run.add(c.step);
     if (!c.converged && run.options().homotopy_fallback && stated.homotopy_parameter() >= 0 && !run.cancelled()) {
-      c = run_indirect_homotopy(stated, guess, run.options(),
+      c = run_indirect_homotopy(held_problem, held_guess, run.options(),
                                 [&](const std::string& line) { return run.say("continuation", line); });
       run.add(c.step);
     }
     std::string name = "collocation";
     if (c.converged && method == SolveMethod::kShooting && !run.cancelled()) {
-      c = run_shooting(*bvp, c.solution, run.options(), "shooting");
+      c = run_shooting(*use, c.solution, run.options(), "shooting");
       run.add(c.step);
       name = "shooting";
     }
     a.note(c.step.status, name + ": " + c.step.message);
-    if (c.converged && a.offer(name, indirect_trajectory(*bvp, c.solution), indirect_objective(*bvp, c.solution)))
+    if (c.converged && a.offer(name, indirect_trajectory(*use, c.solution), indirect_objective(*use, c.solution)))
       return;
     if (method != SolveMethod::kAuto || run.cancelled()) return;
   }
@@ -292,12 +308,33 @@ void run_strategy(const OcpProblem& stated, const Guess& guess, Attempts& a) {
   if (handoff && bvp) {
     const bool shooting = method == SolveMethod::kDirectThenShooting;
     const std::string name = shooting ? "shooting" : "collocation";
-    const MpbvpSolution start = to_indirect_guess(*bvp, d->result);
-    const IndirectOutcome c = shooting ? run_shooting(*bvp, start, run.options(), "shooting (from direct)")
-                                       : run_collocation(*bvp, start, run.options(), "collocation (from direct)");
+    // Free parameters the direct solution holds at a bound stay there.
+    OcpProblem at = stated;
+    const std::vector<int> free = stated.free_parameters();
+    for (size_t j = 0; j < free.size(); ++j) {
+      const ParameterSpec& s = stated.parameter(free[j]);
+      at.set_parameter_value(free[j], std::min(std::max(d->result.free_parameters(static_cast<Eigen::Index>(j)), s.lower), s.upper));
+    }
+    const std::vector<HeldParameter> held = parameters_at_bounds(at);
+    const IndirectMpbvp* use = bvp.get();
+    std::unique_ptr<IndirectMpbvp> held_bvp;
+    DirectResult direct = d->result;
+    if (!held.empty()) {
+      held_bvp = std::make_unique<IndirectMpbvp>(hold_parameters(at, held));
+      use = held_bvp.get();
+      Guess values;
+      values.free_parameters = direct.free_parameters;
+      direct.free_parameters = without_held(at, values, held).free_parameters;
+      run.say("indirect", describe(stated, held) + " (active in the direct solution)");
+    }
+    a.held.clear();
+    for (const HeldParameter& h : held) a.held.push_back(h.index);
+    const MpbvpSolution start = to_indirect_guess(*use, direct);
+    const IndirectOutcome c = shooting ? run_shooting(*use, start, run.options(), "shooting (from direct)")
+                                       : run_collocation(*use, start, run.options(), "collocation (from direct)");
     run.add(c.step);
     a.note(c.step.status, name + " (from direct): " + c.step.message);
-    if (c.converged && a.offer(name, indirect_trajectory(*bvp, c.solution), indirect_objective(*bvp, c.solution)))
+    if (c.converged && a.offer(name, indirect_trajectory(*use, c.solution), indirect_objective(*use, c.solution)))
       return;
     if (run.cancelled()) return;
   }
@@ -353,7 +390,7 @@ SolveResult solve(const OcpProblem& problem, const SolveOptions& options, const 
   if (!run.say("guess", user_guess ? "the caller's guess" : "the default guess (minimum-change event states)"))
     return fail(Status::kUserAbort, "cancelled by the progress callback");
 
-  Attempts a{problem, run, &r, false, Status::kSolverFailure, {}, {}, {}};
+  Attempts a{problem, run, &r, false, {}, Status::kSolverFailure, {}, {}, {}};
   run_strategy(stated, guess, a);
   r.arcs = a.arcs;
   if (run.cancelled()) return fail(Status::kUserAbort, "cancelled by the progress callback");
@@ -366,6 +403,15 @@ SolveResult solve(const OcpProblem& problem, const SolveOptions& options, const 
   if (indirect_result && !unenforced.empty())
     r.message += "; not enforced by the indirect path (" + unenforced + "), " +
                  (r.verified ? "satisfied by the solution" : "see the verification");
+  if (indirect_result && !r.held_parameters.empty()) {
+    std::vector<HeldParameter> held;
+    for (int i : r.held_parameters) {
+      const ParameterSpec& s = problem.parameter(i);
+      const double v = r.trajectory.parameters(i);
+      held.push_back({i, std::abs(v - s.lower) <= std::abs(v - s.upper) ? -1 : 1, v});
+    }
+    r.message += "; active bound: " + describe(problem, held) + (r.verified ? " (the sign of its dJ/dp verified)" : "");
+  }
   if (!a.structure.empty()) r.message += "; control structure of the direct solution: " + a.structure;
   finish(problem, &r, start);
   return r;

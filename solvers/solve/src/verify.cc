@@ -335,6 +335,45 @@ double integrate(const Eigen::VectorXd& t, const Eigen::VectorXd& v) {
   return total;
 }
 
+// dJ/dp of every parameter at `problem`'s values (see parameter_gradient).
+bool gradient_at(const OcpProblem& problem, const OcpTrajectory& tr, Eigen::VectorXd* out) {
+  const int N = problem.num_phases();
+  bool costates = static_cast<int>(tr.nu.size()) == problem.num_events();
+  for (int k = 0; k < N; ++k) {
+    const PhaseTrajectory& ph = tr.phases[k];
+    costates = costates && ph.lambda.rows() == problem.num_states(k) && ph.lambda.cols() == ph.t.size() &&
+               ph.lambda.allFinite();
+  }
+  if (!costates) return false;
+  const int np = problem.num_parameters();
+  Eigen::VectorXd dJ = Eigen::VectorXd::Zero(np);  // Σ ∂Φ/∂p + Σ ∫ ∂H/∂p dt, physical
+  const Eigen::VectorXd& p = problem.parameters();
+  for (int e = 0; e <= N; ++e) {
+    Eigen::VectorXd xm, xp;
+    event_states(tr, e, &xm, &xp);
+    EventEvaluation out;
+    problem.event(e).evaluate(tr.event_times(e), xm, xp, p, DerivativeOrder::kFirst, 1.0, nullptr, &out);
+    if (tr.nu[e].size() != out.psi.size()) return false;
+    const Eigen::RowVectorXd dPhi = out.dphi + tr.nu[e].transpose() * out.dpsi;
+    dJ += dPhi.tail(np).transpose();
+  }
+  for (int k = 0; k < N; ++k) {
+    const PhaseModel& m = problem.phase(k);
+    const PhaseTrajectory& ph = tr.phases[k];
+    const int n = m.num_states(), nc = m.num_controls();
+    Eigen::MatrixXd Hp(np, ph.t.size());
+    for (Eigen::Index j = 0; j < ph.t.size(); ++j) {
+      PhaseEvaluation e;
+      m.evaluate(ph.t(j), ph.x.col(j), ph.u.col(j), p, DerivativeOrder::kFirst, PhaseVariables::kAll, nullptr, &e);
+      Hp.col(j) = (e.dL.segment(n + nc + 1, np) + ph.lambda.col(j).transpose() * e.df.middleCols(n + nc + 1, np))
+                      .transpose();
+    }
+    for (int i = 0; i < np; ++i) dJ(i) += integrate(ph.t, Hp.row(i).transpose());
+  }
+  *out = dJ;
+  return true;
+}
+
 void check_parameters(const OcpProblem& problem, const OcpTrajectory& tr, const VerifyTolerances& tol,
                       Verification* v) {
   const std::vector<int> free = problem.free_parameters();
@@ -360,40 +399,10 @@ void check_parameters(const OcpProblem& problem, const OcpTrajectory& tr, const 
   }
   add(v, "parameter_bounds", b_worst, tol.bound, b_where);
   // Stationarity, where the trajectory has costates and ν.
-  const int N = problem.num_phases();
-  bool costates = static_cast<int>(tr.nu.size()) == problem.num_events();
   bool have_H = true;
-  for (int k = 0; k < N; ++k) {
-    const PhaseTrajectory& ph = tr.phases[k];
-    costates = costates && ph.lambda.rows() == problem.num_states(k) && ph.lambda.cols() == ph.t.size() &&
-               ph.lambda.allFinite();
-    have_H = have_H && finite_all(ph.H);
-  }
-  if (!costates) return;
-  const int np = problem.num_parameters();
-  Eigen::VectorXd dJ = Eigen::VectorXd::Zero(np);  // Σ ∂Φ/∂p + Σ ∫ ∂H/∂p dt, physical
-  for (int e = 0; e <= N; ++e) {
-    Eigen::VectorXd xm, xp;
-    event_states(tr, e, &xm, &xp);
-    EventEvaluation out;
-    problem.event(e).evaluate(tr.event_times(e), xm, xp, p, DerivativeOrder::kFirst, 1.0, nullptr, &out);
-    if (tr.nu[e].size() != out.psi.size()) return;
-    const Eigen::RowVectorXd dPhi = out.dphi + tr.nu[e].transpose() * out.dpsi;
-    dJ += dPhi.tail(np).transpose();
-  }
-  for (int k = 0; k < N; ++k) {
-    const PhaseModel& m = problem.phase(k);
-    const PhaseTrajectory& ph = tr.phases[k];
-    const int n = m.num_states(), nc = m.num_controls();
-    Eigen::MatrixXd Hp(np, ph.t.size());
-    for (Eigen::Index j = 0; j < ph.t.size(); ++j) {
-      PhaseEvaluation e;
-      m.evaluate(ph.t(j), ph.x.col(j), ph.u.col(j), p, DerivativeOrder::kFirst, PhaseVariables::kAll, nullptr, &e);
-      Hp.col(j) = (e.dL.segment(n + nc + 1, np) + ph.lambda.col(j).transpose() * e.df.middleCols(n + nc + 1, np))
-                      .transpose();
-    }
-    for (int i = 0; i < np; ++i) dJ(i) += integrate(ph.t, Hp.row(i).transpose());
-  }
+  for (const PhaseTrajectory& ph : tr.phases) have_H = have_H && finite_all(ph.H);
+  Eigen::VectorXd dJ;
+  if (!gradient_at(problem, tr, &dJ)) return;
   double worst = 0.0;
   std::string where;
   for (size_t j = 0; j < free.size(); ++j) {
@@ -456,6 +465,13 @@ const VerificationCheck* Verification::find(const std::string& name) const {
   for (const VerificationCheck& c : checks)
     if (c.name == name) return &c;
   return nullptr;
+}
+
+bool parameter_gradient(const OcpProblem& stated, const OcpTrajectory& trajectory, Eigen::VectorXd* dJ) {
+  if (static_cast<int>(trajectory.phases.size()) != stated.num_phases() ||
+      trajectory.event_times.size() != stated.num_events())
+    return false;
+  return gradient_at(with_trajectory_parameters(stated, trajectory), trajectory, dJ);
 }
 
 Verification verify(const OcpProblem& stated, const OcpTrajectory& trajectory,

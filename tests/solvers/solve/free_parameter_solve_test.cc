@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "free_parameter_problems.h"
+#include "libopt/parameter_analysis.h"
 #include "libopt/solve.h"
 
 using namespace libopt;
@@ -100,10 +101,81 @@ TEST_CASE("free parameter at an active bound: direct holds it, the indirect path
   CHECK(b.detail.find("bound is active") != std::string::npos);
   CHECK(c.message.find("parameter_bounds") != std::string::npos);
 
-  // kAuto: the indirect candidate fails verification, the direct one is returned.
+  // kAuto: the direct solution holds p at the bound, the handoff keeps it
+  // there (the indirect statement with p fixed at 0.3) and verification
+  // checks the sign of dJ/dp = 2p − 1 = −0.4 (J falls with p: the upper
+  // bound is truly active).
   const SolveResult a = solve_with(bounded, SolveMethod::kAuto);
   INFO(a.full_report());
   REQUIRE(a.verified);
-  CHECK(a.method == "direct");
-  CHECK(std::abs(a.free_parameters(0) - 0.3) < 1e-8);
+  CHECK(a.method == "collocation");
+  CHECK(a.held_parameters == std::vector<int>{0});
+  CHECK(a.message.find("p held at its upper bound 0.3") != std::string::npos);
+  CHECK(std::abs(a.free_parameters(0) - 0.3) < 1e-12);
+  CHECK(std::abs(a.objective - 0.29) < 1e-8);
+  Eigen::VectorXd dJ;
+  REQUIRE(parameter_gradient(bounded, a.trajectory, &dJ));
+  CHECK(std::abs(dJ(0) + 0.4) < 1e-8);
+
+  // Collocation from a guess at the bound holds it too.
+  const Guess at_bound = to_guess(bounded, d);
+  const SolveResult g = solve(bounded, [] { SolveOptions o; o.method = SolveMethod::kCollocation; return o; }(), &at_bound);
+  INFO(g.full_report());
+  REQUIRE(g.verified);
+  CHECK(g.held_parameters == std::vector<int>{0});
+  CHECK(std::abs(g.objective - 0.29) < 1e-8);
+}
+
+TEST_CASE("free parameter at a wrongly held bound: verification says the bound is not active",
+          "[solve][free_parameters]") {
+  // Guess p at its lower bound −1 < p* = ½: held there, dJ/dp = 2p − 1 = −3
+  // points out of the interval's inside, so the bound cannot be active.
+  const OcpProblem bounded = make_drift_problem(ParameterSpec::free("p", -1.0, -1.0, 1.0, 0.5));
+  SolveOptions o;
+  o.method = SolveMethod::kCollocation;
+  const SolveResult r = solve(bounded, o);
+  INFO(r.full_report());
+  CHECK_FALSE(r.verified);
+  CHECK(r.held_parameters == std::vector<int>{0});
+  const VerificationCheck& s = check_named(r, "parameter_stationarity");
+  CHECK_FALSE(s.passed);
+  CHECK(s.detail.find("at a bound") != std::string::npos);
+}
+
+TEST_CASE("perturbation check: J(p* ± δ) − J* is O(δ²), one-sided at an active bound", "[solve][free_parameters]") {
+  SolveOptions o;
+  o.method = SolveMethod::kDirectThenCollocation;
+  {
+    const OcpProblem problem = make_drift_problem();
+    const SolveResult best = solve(problem, o);
+    REQUIRE(best.verified);
+    const PerturbationCheck c = check_parameter_perturbations(problem, best, {}, o);
+    INFO(c.report());
+    CHECK(c.passed);
+    REQUIRE(c.parameters.size() == 1);
+    CHECK(c.parameters[0].solves.size() == 4);  // ±δ at two steps
+    CHECK(std::abs(c.parameters[0].observed_order - 2.0) < 1e-3);  // J quadratic in p
+    // δ = 0.01 · scale 0.5: J(p* ± δ) − J* = δ² exactly.
+    CHECK(std::abs(c.parameters[0].solves[0].change - 0.005 * 0.005) < 1e-10);
+  }
+  {
+    const OcpProblem bounded = make_drift_problem(ParameterSpec::free("p", 0.0, -1.0, 0.3, 0.5));
+    const SolveResult best = solve(bounded, o);
+    REQUIRE(best.verified);
+    Eigen::VectorXd dJ;
+    REQUIRE(parameter_gradient(bounded, best.trajectory, &dJ));
+    const PerturbationCheck c = check_parameter_perturbations(bounded, best, dJ, o);
+    INFO(c.report());
+    CHECK(c.passed);
+    REQUIRE(c.parameters.size() == 1);
+    CHECK(c.parameters[0].side == 1);
+    CHECK(c.parameters[0].solves.size() == 2);  // only into the interval
+    CHECK(c.parameters[0].solves[0].step < 0.0);
+    CHECK(std::abs(c.parameters[0].observed_order - 2.0) < 1e-3);
+    // A wrong multiplier leaves a first-order remainder: the check fails.
+    const PerturbationCheck wrong = check_parameter_perturbations(bounded, best, Eigen::VectorXd::Zero(1), o);
+    INFO(wrong.report());
+    CHECK_FALSE(wrong.passed);
+    CHECK(std::abs(wrong.parameters[0].observed_order - 1.0) < 0.1);
+  }
 }

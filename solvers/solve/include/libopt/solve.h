@@ -17,6 +17,11 @@
 //     state bounds, bounds of free parameters) verification checks;
 //  4. verify() the result; the first verified answer of (indirect,
 //     direct) is returned, else the best unverified one with its failures.
+// Free parameters at a bound where the indirect path starts (the direct
+// solution's values, or the guess's) are held there: the indirect path
+// solves the statement with them fixed (libopt/parameter_analysis.h), and
+// verification checks the sign of their dJ/dp against the original
+// statement (SolveResult::held_parameters, the message says so).
 // With a guess that has costates, kAuto tries collocation from it first
 // (as kCollocation does: if that fails and the problem declares a homotopy
 // parameter, collocation at the parameter's start and continuation to its
@@ -121,6 +126,10 @@ struct SolveResult {
   std::string method;           // the path of the returned trajectory ("collocation", "direct", ...)
   OcpTrajectory trajectory;     // physical units
   Eigen::VectorXd free_parameters;  // values of the free parameters, in order
+  // Free parameters the indirect path held at an active bound (indices
+  // among the statement's parameters; empty for a direct result). See
+  // "Free parameters at a bound" in docs/solve.md.
+  std::vector<int> held_parameters;
   std::vector<Arc> arcs;        // switching structure (reserved)
   NlpWarmStart nlp;             // the direct path's NLP point and multipliers (reserved)
   std::vector<SolveStep> steps;

@@ -90,6 +90,16 @@ struct Verification {
 Verification verify(const OcpProblem& problem, const OcpTrajectory& trajectory,
                     const VerifyTolerances& tolerances = {});
 
+// dJ/dp_i of every static parameter i (physical units, fixed ones too)
+// from a trajectory with costates and ν: Σ_e ∂Φ_e/∂p_i + Σ_k ∫_k ∂H/∂p_i dt
+// with Φ_e = φ_e + ν_eᵀψ_e, H = L + λᵀf, the integral by the quadrature of
+// "parameter_stationarity" (the statement's parameter values with the
+// trajectory's free ones). At an optimum in the other variables it is the
+// sensitivity of the optimal cost to p_i (a fixed parameter's trade-off, a
+// free one's bound multiplier). False (dJ untouched) when the trajectory has
+// no costates or ν.
+bool parameter_gradient(const OcpProblem& problem, const OcpTrajectory& trajectory, Eigen::VectorXd* dJ);
+
 // Path constraints g at every point of the trajectory (fills
 // PhaseTrajectory::g), and H̃, H̃_uu where the trajectory has costates but
 // no H (direct solutions).
