@@ -163,9 +163,16 @@ StagingResult optimise_staging(const Configuration& config, const SolveOptions& 
   if (out.idealised.status == Status::kConverged) {
     const OcpProblem flown = fixed_at(free, out.idealised.propellant_kg);
     const Guess g = without_costates(to_guess(flown, nominal.trajectory));
-    const SolveResult r = libopt::solve(flown, direct_options, &g);
+    // Capped like a sweep's warm solve: an unreachable design fails in
+    // seconds instead of running Ipopt's restoration for minutes.
+    libopt::SolveOptions capped = direct_options;
+    capped.direct.max_iterations = 300;
+    t = std::chrono::steady_clock::now();
+    const SolveResult r = libopt::solve(flown, capped, &g);
+    out.idealised_flown_wall_time_s = since(t);
     out.idealised_flown_verified = r.verified;
-    if (!r.trajectory.phases.empty()) out.idealised_flown_margin_kg = final_mass(r.trajectory) - dry;
+    out.idealised_flown_message = r.message;
+    if (r.verified) out.idealised_flown_margin_kg = final_mass(r.trajectory) - dry;
   }
 
   // 5. The margin along p(s) = p_nominal + s (p* − p_nominal), direct, warm.

@@ -46,8 +46,10 @@ struct StagingResult {
   std::vector<double> dmargin_dp_nominal, dmargin_dp_optimal;
   double nominal_delta_v_mps = 0.0;    // ideal Δv of the nominal optimum as flown
   IdealisedStaging idealised;
-  double idealised_flown_margin_kg = 0.0;
+  double idealised_flown_margin_kg = 0.0;   // when verified
   bool idealised_flown_verified = false;
+  std::string idealised_flown_message;      // the flown solve's (why, when it failed)
+  double idealised_flown_wall_time_s = 0.0;
   std::vector<StagingPathPoint> path;
   libopt::SolveResult direct, indirect;
   double direct_wall_time_s = 0.0, indirect_wall_time_s = 0.0, wall_time_s = 0.0;

@@ -36,8 +36,10 @@ nlohmann::json staging_json(const StagingResult& r) {
             {"idealised_propellant_kg", r.idealised.propellant_kg},
             {"idealised_margin_kg", r.idealised.margin_kg},
             {"idealised_status", to_string(r.idealised.status)},
-            {"idealised_flown_margin_kg", r.idealised_flown_margin_kg},
+            {"idealised_flown_margin_kg", r.idealised_flown_verified ? json(r.idealised_flown_margin_kg) : json(nullptr)},
             {"idealised_flown_verified", r.idealised_flown_verified},
+            {"idealised_flown_message", r.idealised_flown_message},
+            {"idealised_flown_wall_time_s", r.idealised_flown_wall_time_s},
             {"path", paths},
             {"direct_wall_time_s", r.direct_wall_time_s},
             {"indirect_wall_time_s", r.indirect_wall_time_s},
@@ -97,9 +99,14 @@ std::string staging_report(const StagingResult& r) {
   row("optimal", r.dmargin_dp_optimal);
   s << "  idealised (rocket equation at the nominal dv " << std::round(r.nominal_delta_v_mps * 10) / 10 << " m/s):";
   for (double p : r.idealised.propellant_kg) s << " " << std::round(p * 10) / 10;
-  std::snprintf(line, sizeof line, " kg, predicted margin %.2f kg, flown %.2f kg%s\n", r.idealised.margin_kg,
-                r.idealised_flown_margin_kg, r.idealised_flown_verified ? "" : " (not verified)");
+  std::snprintf(line, sizeof line, " kg, predicted margin %.2f kg, ", r.idealised.margin_kg);
   s << line;
+  if (r.idealised_flown_verified) {
+    std::snprintf(line, sizeof line, "flown %.2f kg\n", r.idealised_flown_margin_kg);
+    s << line;
+  } else {
+    s << "flown: no verified ascent (" << r.idealised_flown_message << ")\n";
+  }
   std::snprintf(line, sizeof line, "  wall time: direct %.2f s, indirect %.2f s, all staging %.2f s\n",
                 r.direct_wall_time_s, r.indirect_wall_time_s, r.wall_time_s);
   s << line;

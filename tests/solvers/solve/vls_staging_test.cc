@@ -47,34 +47,11 @@ TEST_CASE("vls-4stage free staging: the direct optimum", "[.vls_staging]") {
   // carry, the Δv moving to stages 1–2 and the remainder to stage 4.
   CHECK(final_mass(dir) > nominal_mass + 150.0);
   CHECK(std::abs(dir.free_parameters(2) - 0.6 * 4452.0) < 1e-6 * 4452.0);
-  // The indirect counterpart is not checked here yet: with p3 at its bound
-  // the interior-optimum conditions do not apply (p3 must be held fixed at
-  // the bound for the indirect solve, which solve() does not do yet).
+  // The coast before stage 4 collapses (t_ignition = t_burnout 3: an active
+  // bound on its length), so the indirect counterpart is the statement
+  // without the coast, p3 held at its bound: vls_ascent's optimise_staging
+  // (tests/examples/vls_ascent/staging_test.cc).
+  const Eigen::VectorXd& t = dir.trajectory.event_times;
+  CHECK(t(4) - t(3) < 1e-3);
 }
 
-TEST_CASE("tmp probe", "[.probe]") {
-  const vls::Configuration c = vls::named_configuration("vls-4stage");
-  const OcpProblem nominal = vls::make_problem(c);
-  SolveOptions o;
-  o.method = SolveMethod::kCollocation;
-  o.collocation.residual_tolerance = 1e-7;
-  const Guess cold = vls::cold_start_guess(c, nominal, 11);
-  const SolveResult n = solve(nominal, o, &cold);
-  vls::AscentOptions staging;
-  staging.free_staging = true;
-  const OcpProblem free = vls::make_problem(c, staging);
-  Guess plain = to_guess(free, n.trajectory);
-  for (auto& ph : plain.phases) ph.lambda.resize(0, 0);
-  SolveOptions d;
-  d.method = SolveMethod::kDirect;
-  const SolveResult dir = solve(free, d, &plain);
-  WARN(dir.free_parameters(2) - 0.6 * 4452.0);
-  WARN(dir.trajectory.event_times.transpose());
-  for (auto& ph : dir.trajectory.phases) WARN(ph.t(0) << " " << ph.t(ph.t.size()-1));
-  const Guess g = to_guess(free, dir);
-  const SolveResult c2 = solve(free, o, &g);
-  WARN(c2.full_report());
-  d.method = SolveMethod::kDirectThenCollocation;
-  const SolveResult c3 = solve(free, d, &plain);
-  WARN(c3.full_report());
-}
