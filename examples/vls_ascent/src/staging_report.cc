@@ -64,7 +64,7 @@ driver::CsvTable staging_path_csv(const StagingResult& r) {
 
 std::vector<driver::PlotFigure> staging_figures(const std::string& title) {
   const std::string csv = "staging_path.csv";
-  return {{"staging_margin.png", title + ": margin along the split from nominal (s = 0) to optimal (s = 1)", 1,
+  return {{"staging_margin.png", title + ": margin, split from nominal (s = 0) to optimal (s = 1)", 1,
            {{csv, "s", {"margin_kg", "idealised_margin_kg"}, "margin m(t_f) - 427 kg: flown, rocket equation",
              "s", "kg"},
             {csv, "s", {"p1_kg", "p2_kg", "p3_kg"}, "propellant of stages 1-3", "s", "kg"}}}};
