@@ -16,10 +16,11 @@
 namespace {
 
 // --model 3d: the ascent to an inclined orbit (ascent3d_solver.h).
-int run_3d(const driver::CommonOptions& common, const vls_ascent::Settings& settings) {
+// `output` is the directory main() locked: the files go through it.
+int run_3d(const driver::CommonOptions& common, const vls_ascent::Settings& settings, driver::OutputDirectory& output) {
   const vls_ascent::Ascent3dResult result =
       vls_ascent::solve_ascent_3d(settings.config, settings.mission3d, settings.solve);
-  driver::OutputFiles files(common.output);
+  driver::OutputFiles files(output);
   files.add_json("summary.json", vls_ascent::summary_json_3d(settings.config_name, settings.solve.method, result));
   const bool has_trajectory = !result.trajectory.phases.empty();
   if (has_trajectory) files.add_csv("trajectory.csv", vls_ascent::trajectory_csv_3d(result));
@@ -76,7 +77,7 @@ int main(int argc, char** argv) {
     driver::OutputDirectory output(common.output);
     driver::say(common, "vls_ascent: configuration '" + settings.config_name + "', method " +
                             settings.solve.method + (settings.model == "3d" ? ", 3-D model" : ""));
-    if (settings.model == "3d") return run_3d(common, settings);
+    if (settings.model == "3d") return run_3d(common, settings, output);
     const vls_ascent::AscentResult result = vls_ascent::solve_ascent(settings.config, settings.solve);
     vls_ascent::StagingResult staging;
     if (optimize_staging && result.status == libopt::Status::kConverged)
