@@ -47,7 +47,11 @@ TEST_CASE("vls-4stage free staging: the direct optimum", "[.vls_staging]") {
   // carry, the Δv moving to stages 1–2 and the remainder to stage 4.
   CHECK(final_mass(dir) > nominal_mass + 150.0);
   CHECK(std::abs(dir.free_parameters(2) - 0.6 * 4452.0) < 1e-6 * 4452.0);
-  // The indirect counterpart is not checked here yet: with p3 at its bound
-  // the interior-optimum conditions do not apply (p3 must be held fixed at
-  // the bound for the indirect solve, which solve() does not do yet).
+  // The coast before stage 4 collapses (t_ignition = t_burnout 3: an active
+  // bound on its length), so the indirect counterpart is the statement
+  // without the coast, p3 held at its bound: vls_ascent's optimise_staging
+  // (tests/examples/vls_ascent/staging_test.cc).
+  const Eigen::VectorXd& t = dir.trajectory.event_times;
+  CHECK(t(4) - t(3) < 1e-3);
 }
+
