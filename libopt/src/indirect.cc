@@ -143,7 +143,22 @@ bool IndirectMpbvp::rhs(int k, double tau, const Eigen::Ref<const Eigen::VectorX
   int nf = 0;
   for (int i = 0; i < m; ++i)
     if (!c.at_bound[i]) free[nf++] = i;
-  if (nf > 0) {
+  if (c.tangent.size()) {
+    // Unit-norm groups: du* = −Z R⁻¹ Zᵀ H̃_uz (see ControlSolution::tangent).
+    Eigen::MatrixXd Huz(m, 2 * n + 1 + q);
+    for (int i = 0; i < m; ++i) {
+      Huz.block(i, 0, 1, n) = S.block(n + i, 0, 1, n);
+      Huz.block(i, n, 1, n) = fu.col(i).transpose();
+      Huz(i, 2 * n) = S(n + i, n + m);
+      for (int j = 0; j < q; ++j) Huz(i, 2 * n + 1 + j) = S(n + i, pc(j));
+    }
+    const Eigen::MatrixXd sol =
+        -c.tangent * c.reduced_hessian.llt().solve(c.tangent.transpose() * Huz);
+    Ux = sol.leftCols(n);
+    Ul = sol.middleCols(n, n);
+    Ut = sol.col(2 * n);
+    Up = sol.rightCols(q);
+  } else if (nf > 0) {
     SmallMat Huu(nf, nf);
     Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, kMaxPhaseVariables,
                   3 * kMaxPhaseVariables + 1>

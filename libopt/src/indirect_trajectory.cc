@@ -92,7 +92,12 @@ OcpTrajectory IndirectMpbvp::trajectory(const MpbvpSolution& solution) const {
       for (int i = 0; i < m; ++i)
         if (!c.at_bound.empty() && !c.at_bound[i]) free.push_back(i);
       double eig = std::numeric_limits<double>::infinity();
-      if (!free.empty() && c.Huu.rows() == m) {
+      if (c.tangent.size()) {
+        // Unit-norm groups: the Lagrangian's Hessian on the spheres' tangent spaces.
+        eig = Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd>(c.reduced_hessian, Eigen::EigenvaluesOnly)
+                  .eigenvalues()
+                  .minCoeff();
+      } else if (!free.empty() && c.Huu.rows() == m) {
         Eigen::MatrixXd h(free.size(), free.size());
         for (size_t a = 0; a < free.size(); ++a)
           for (size_t b = 0; b < free.size(); ++b) h(a, b) = c.Huu(free[a], free[b]);

@@ -1,5 +1,6 @@
 #include "libopt/ocp.h"
 
+#include <algorithm>
 #include <cmath>
 #include <sstream>
 #include <stdexcept>
@@ -116,6 +117,42 @@ bool positive_finite(const Eigen::VectorXd& v) {
   return true;
 }
 
+// PhaseOptions::unit_vector_controls: each group ≥ 2 distinct controls in
+// range, groups disjoint, no finite box bound and no angle flag on a
+// grouped control (the sphere is its admissible set; a bound on one
+// component would cut it, which neither path handles).
+std::string check_unit_vector_controls(const PhaseOptions& o, int nu, const std::string& where) {
+  std::vector<int> owner(static_cast<size_t>(std::max(nu, 0)), -1);
+  for (size_t g = 0; g < o.unit_vector_controls.size(); ++g) {
+    const std::vector<int>& group = o.unit_vector_controls[g];
+    const std::string name = where + ": unit_vector_controls[" + std::to_string(g) + "]";
+    if (group.size() < 2)
+      return name + " has " + std::to_string(group.size()) +
+             " control(s); a unit vector needs at least two (a single control of norm 1 is a bound)";
+    for (int c : group) {
+      if (c < 0 || c >= nu)
+        return name + ": control index " + std::to_string(c) + " is out of range (the phase has " +
+               std::to_string(nu) + " controls)";
+      if (owner[c] == static_cast<int>(g))
+        return name + ": control " + std::to_string(c) + " is listed twice";
+      if (owner[c] >= 0)
+        return name + ": control " + std::to_string(c) + " is already in unit_vector_controls[" +
+               std::to_string(owner[c]) + "] (groups must be disjoint)";
+      owner[c] = static_cast<int>(g);
+      const bool lo = o.control_lower.size() && std::isfinite(o.control_lower(c));
+      const bool hi = o.control_upper.size() && std::isfinite(o.control_upper(c));
+      if (lo || hi)
+        return name + ": control " + std::to_string(c) +
+               " has a finite box bound; a grouped control must be unbounded (set its bounds to "
+               "-inf/+inf: |u_g| = 1 already bounds it to [-1, 1])";
+      if (c < static_cast<int>(o.angle_controls.size()) && o.angle_controls[c])
+        return name + ": control " + std::to_string(c) +
+               " is also flagged in angle_controls; a unit-vector component is not an angle";
+    }
+  }
+  return "";
+}
+
 }  // namespace
 
 std::string OcpProblem::validate() const {
@@ -166,6 +203,8 @@ std::string OcpProblem::validate() const {
     if (!b.empty()) return b;
     if (!o.angle_controls.empty() && static_cast<int>(o.angle_controls.size()) != nu)
       return where + ": angle_controls must have one flag per control";
+    b = check_unit_vector_controls(o, nu, where);
+    if (!b.empty()) return b;
   }
   for (int e = 0; e < num_events(); ++e) {
     const auto& ev = events_[e];

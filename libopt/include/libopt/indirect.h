@@ -13,6 +13,10 @@
 // with H̃(t_0⁻) = H̃(t_N⁺) = 0. The Jacobians are exact: second derivatives
 // come from AD and du*/d(x, λ, t) from the implicit-function theorem
 // (−H_uu⁻¹ H_u(x,λ,t) on free controls, zero on controls at a bound).
+// Unit-norm control groups (PhaseOptions::unit_vector_controls) minimise
+// H̃ over their sphere |u_g| = 1: u_g = −b/|b| when H̃ = bᵀu_g + … is affine
+// in the group, Newton on the sphere otherwise; du*/dz comes from the
+// stationarity conditions of H̃ + μ_g(|u_g|² − 1) (see ControlSolution).
 // A control on which H̃ is affine (bang–bang) is at the bound the sign of
 // the switching function H̃_u picks; on a singular arc (H̃_u ≡ 0) the
 // pointwise minimum does not determine it and the control solve reports
@@ -88,7 +92,9 @@ enum class ControlStatus {
   kNotMinimum,    // converged, but H_uu on the free controls is not positive definite
   kIndependent,   // H̃ does not depend on a control here (H_u = H_uu = 0 and the
                   // same value at its bounds): the minimum principle leaves it
-                  // undetermined (singular point or zero costates)
+                  // undetermined (singular point or zero costates); for a
+                  // unit-norm group, H̃ = bᵀu_g + … with b = 0: its direction
+                  // is undetermined (`control` is the group's first control)
   kUnbounded,     // H̃ is affine in a control without a bound in its descent
                   // direction: H̃ has no minimum
 };
@@ -109,6 +115,17 @@ struct ControlSolution {
   Eigen::MatrixXd Huu;         // at u
   std::vector<bool> at_bound;  // control i held at a bound
   int iterations = 0;
+  // Phases with unit-norm groups (PhaseOptions::unit_vector_controls) only;
+  // empty otherwise. `tangent` (m × r, orthonormal columns) spans the
+  // directions u* can move in: the free ungrouped controls' unit vectors and
+  // each group's tangent space of its sphere at u*_g. `reduced_hessian`
+  // (r × r) is Zᵀ (H̃_uu − Σ_g (u_gᵀ H̃_u,g) I_g) Z: the Hessian of the
+  // Lagrangian H̃ + Σ_g μ_g (|u_g|² − 1) on that space (2μ_g = −u_gᵀ H̃_u,g).
+  // Its smallest eigenvalue is the Legendre–Clebsch value, and the implicit
+  // function theorem on the constrained stationarity conditions gives
+  // du*/dz = −Z R⁻¹ Zᵀ H̃_uz (z = x̃, λ̃, t̃, p̃).
+  Eigen::MatrixXd tangent;
+  Eigen::MatrixXd reduced_hessian;
 };
 
 // Initial guess per phase: states in physical units and a constant scaled

@@ -51,6 +51,14 @@ struct PhaseOptions {
   // Indirect path: controls that are angles (period 2π). The control solve
   // then searches the whole circle when Newton from the guess fails.
   std::vector<bool> angle_controls;
+  // Groups of controls that form a unit vector, |u_g| = 1 (e.g. {{0, 1, 2}}:
+  // a thrust direction; {{0, 1}} in the plane). Each group has at least
+  // two distinct controls, groups are disjoint, and grouped controls have
+  // no finite box bounds and are not angle controls (the sphere is their
+  // admissible set). The direct path adds |u_g|² − 1 = 0 at every point;
+  // the indirect path minimises H̃ over the sphere (−b/|b| when H̃ = bᵀu_g
+  // + …, Newton on the sphere otherwise); see docs/solve.md.
+  std::vector<std::vector<int>> unit_vector_controls;
 };
 
 // A first guess of one phase's states (physical units) on a mesh of the

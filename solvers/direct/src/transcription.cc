@@ -70,6 +70,7 @@ Transcription::Transcription(const OcpProblem& problem, std::vector<Eigen::Vecto
     if (opt.state_upper.size()) ph.upper.head(ph.n) = opt.state_upper.cwiseQuotient(D);
     if (opt.control_lower.size()) ph.lower.tail(ph.m) = opt.control_lower;
     if (opt.control_upper.size()) ph.upper.tail(ph.m) = opt.control_upper;
+    ph.groups = opt.unit_vector_controls;
     phases_.push_back(std::move(ph));
   }
   time_var_.assign(N + 1, -1);
@@ -123,6 +124,17 @@ Transcription::Transcription(const OcpProblem& problem, std::vector<Eigen::Vecto
         row += ph.ng;
       }
     }
+    // |u_g|² − 1 = 0 at every point (nodes and midpoints: the controls of both).
+    ph.unit_row = row;
+    ph.jac_unit = jacobian_nonzeros();
+    for (int i = 0; i < num_points(k); ++i)
+      for (const std::vector<int>& g : ph.groups) {
+        for (int c : g) {
+          jac_row_.push_back(row);
+          jac_col_.push_back(control_index(k, i) + c);
+        }
+        ++row;
+      }
     ph.jac_order = jacobian_nonzeros();
     if (ph.t0 >= 0 || ph.t1 >= 0) {
       ph.order_row = row;
@@ -238,6 +250,10 @@ std::string Transcription::constraint_name(int row) const {
       return where + " point " + std::to_string((row - ph.path_row) / ph.ng) +
              " path constraint " + std::to_string((row - ph.path_row) % ph.ng);
     }
+    const int G = static_cast<int>(ph.groups.size());
+    if (G > 0 && row >= ph.unit_row && row < ph.unit_row + num_points(k) * G)
+      return where + " point " + std::to_string((row - ph.unit_row) / G) + " unit vector " +
+             std::to_string((row - ph.unit_row) % G) + " (|u_g|^2 - 1)";
     if (row == ph.order_row) return where + " duration >= 0";
   }
   for (int e = 0; e <= num_phases(); ++e) {
@@ -406,6 +422,12 @@ bool Transcription::constraints(const double* x, Workspace* ws, double* g) const
     }
     for (int i = 0; i < num_points(k) && ph.ng > 0; ++i)
       Eigen::Map<Eigen::VectorXd>(g + path_row(k, i), ph.ng) = ws->points[k][i].g;
+    for (int i = 0; i < num_points(k); ++i)
+      for (size_t a = 0; a < ph.groups.size(); ++a) {
+        double s = -1.0;
+        for (int c : ph.groups[a]) s += x[control_index(k, i) + c] * x[control_index(k, i) + c];
+        g[unit_row(k, i) + static_cast<int>(a)] = s;
+      }
     if (ph.order_row >= 0) g[ph.order_row] = h;
   }
   for (int e = 0; e <= num_phases(); ++e) {
@@ -481,6 +503,12 @@ bool Transcription::jacobian_values(const double* x, Workspace* ws, double* valu
           for (int q = 0; q < nq; ++q) out[r * Lp + c++] = ev.dg(r, nz + 1 + free_[q]);
         }
       }
+    }
+    {
+      int id = ph.jac_unit;
+      for (int i = 0; i < num_points(k); ++i)
+        for (const std::vector<int>& g : ph.groups)
+          for (int c : g) values[id++] = 2.0 * x[control_index(k, i) + c];
     }
     if (ph.order_row >= 0) {
       int c = ph.jac_order;
@@ -610,6 +638,19 @@ bool Transcription::hessian_values(const double* x, double obj_factor, const dou
       scatter(ph.hess_point[i], sc.local);
     }
   }
+  // The rows |u_g|² − 1 = 0: 2ν on the diagonal of the grouped controls
+  // (local index n + c of the point's block, see point_locals).
+  for (int k = 0; k < num_phases(); ++k) {
+    const Phase& ph = phases_[k];
+    for (int i = 0; i < num_points(k); ++i)
+      for (size_t a = 0; a < ph.groups.size(); ++a) {
+        const double nu = lambda[unit_row(k, i) + static_cast<int>(a)];
+        for (int c : ph.groups[a]) {
+          const int l = ph.n + c;
+          values[ph.hess_point[i][l * (l + 1) / 2 + l]] += 2.0 * nu;
+        }
+      }
+  }
   EventEvaluation& ee = sc.event;
   sc.x_minus.resize(num_phases() + 1);
   sc.x_plus.resize(num_phases() + 1);
@@ -683,6 +724,18 @@ void Transcription::interpolate(int k, const double* x, double tau, Eigen::Vecto
     }
   }
   *u = 2.0 * (s - 0.5) * (s - 1.0) * u0 - 4.0 * s * (s - 1.0) * vm + 2.0 * s * (s - 0.5) * v1;
+  normalize_groups(k, u->data());
+}
+
+void Transcription::normalize_groups(int k, double* u) const {
+  for (const std::vector<int>& g : phases_[k].groups) {
+    double norm = 0.0;
+    for (int c : g) norm += u[c] * u[c];
+    norm = std::sqrt(norm);
+    // A zero vector has no direction: equal components (any unit vector
+    // would do; this one favours no axis).
+    for (int c : g) u[c] = norm > 0 ? u[c] / norm : 1.0 / std::sqrt(static_cast<double>(g.size()));
+  }
 }
 
 std::vector<Eigen::VectorXd> Transcription::error_estimate(const double* x, double* max) const {
@@ -815,6 +868,7 @@ Eigen::VectorXd Transcription::initial_point(const std::vector<StateGuess>* gues
         for (int c = 0; c < ph.m; ++c)
           z(control_index(k, i) + c) = middle(ph.lower(ph.n + c), ph.upper(ph.n + c), 0.0);
       }
+      normalize_groups(k, z.data() + control_index(k, i));
     }
   }
   return z;
@@ -913,11 +967,13 @@ WarmStart Transcription::interpolate_multipliers(const Transcription& other,
       interpolate_columns(mid, eta, tau, w.lambda.segment(hermite_row(k, j), n));
       w.lambda.segment(hermite_row(k, j), n) *= dtau;
     }
-    // Path and bound multipliers as densities over the points.
-    Eigen::MatrixXd gamma(ph.ng, Po), zl(ph.nz, Po), zu(ph.nz, Po);
+    // Path, unit-norm and bound multipliers as densities over the points.
+    const int G = static_cast<int>(ph.groups.size());
+    Eigen::MatrixXd gamma(ph.ng, Po), unit(G, Po), zl(ph.nz, Po), zu(ph.nz, Po);
     for (int i = 0; i < Po; ++i) {
       const double q = other.point_weight(k, i);
       if (ph.ng > 0) gamma.col(i) = from.lambda.segment(other.path_row(k, i), ph.ng) / q;
+      if (G > 0) unit.col(i) = from.lambda.segment(other.unit_row(k, i), G) / q;
       zl.col(i) = from.z_lower.segment(other.state_index(k, i), ph.nz) / q;
       zu.col(i) = from.z_upper.segment(other.state_index(k, i), ph.nz) / q;
     }
@@ -926,6 +982,10 @@ WarmStart Transcription::interpolate_multipliers(const Transcription& other,
       if (ph.ng > 0) {
         interpolate_columns(op.tau_points, gamma, tau, w.lambda.segment(path_row(k, i), ph.ng));
         w.lambda.segment(path_row(k, i), ph.ng) *= q;
+      }
+      if (G > 0) {
+        interpolate_columns(op.tau_points, unit, tau, w.lambda.segment(unit_row(k, i), G));
+        w.lambda.segment(unit_row(k, i), G) *= q;
       }
       interpolate_columns(op.tau_points, zl, tau, w.z_lower.segment(state_index(k, i), ph.nz));
       interpolate_columns(op.tau_points, zu, tau, w.z_upper.segment(state_index(k, i), ph.nz));

@@ -80,6 +80,10 @@ class Transcription {
   int simpson_row(int k, int j) const { return phases_[k].defect_row + 2 * j * phases_[k].n; }
   int hermite_row(int k, int j) const { return simpson_row(k, j) + phases_[k].n; }
   int path_row(int k, int i) const { return phases_[k].path_row + i * phases_[k].ng; }
+  // Rows |u_g|² − 1 = 0 of point i's unit-norm groups (PhaseOptions::unit_vector_controls).
+  int unit_row(int k, int i) const {
+    return phases_[k].unit_row + i * static_cast<int>(phases_[k].groups.size());
+  }
   int event_row(int e) const { return event_row_[e]; }
   double scaled_event_time(const double* x, int e) const;
   const ScaledPhase& scaled_phase(int k) const { return phases_[k].sp; }
@@ -128,8 +132,9 @@ class Transcription {
     int n = 0, m = 0, ng = 0, nz = 0;
     int offset = 0;               // first variable
     int t0 = -1, t1 = -1;         // time variables of the ends (−1: fixed)
-    int defect_row = 0, path_row = 0, order_row = -1;
-    int jac_defect = 0, jac_path = 0, jac_order = 0;  // first nonzero of each group
+    int defect_row = 0, path_row = 0, unit_row = 0, order_row = -1;
+    int jac_defect = 0, jac_path = 0, jac_unit = 0, jac_order = 0;  // first nonzero of each group
+    std::vector<std::vector<int>> groups;  // unit-norm control groups
     std::vector<std::vector<int>> hess_point;  // per point: nonzero index per local pair
     Eigen::VectorXd lower, upper;  // of z = (x̃, u) per point
   };
@@ -145,6 +150,8 @@ class Transcription {
   // Interpolants of phase k's solution at τ (scaled states, controls).
   void interpolate(int k, const double* x, double tau, Eigen::VectorXd* xs,
                    Eigen::VectorXd* u, Eigen::VectorXd* dxs_dtau) const;
+  // Scales each unit-norm group of phase k's controls `u` to norm 1.
+  void normalize_groups(int k, double* u) const;
 
   const OcpProblem* problem_;
   std::vector<Phase> phases_;
