@@ -8,6 +8,9 @@
 #include <limits>
 #include <stdexcept>
 
+#include <Eigen/Eigenvalues>
+#include <Eigen/QR>
+
 #include "libopt/scaling.h"
 
 namespace libopt {
@@ -48,6 +51,28 @@ PhaseSeries evaluate_series(const OcpProblem& problem, int k, const PhaseTraject
         s.sigma(i, j) = e.dL(i) + lambda.dot(e.df.col(i));
         s.curvature(i, j) = std::abs(e.hessian(i, i));
       }
+      // A unit-norm group's components are not free one by one: their
+      // curvature is the Lagrangian's on the sphere, Zᵀ(H̃_gg − (u_gᵀH̃_u,g) I)Z
+      // (Z ⟂ u_g), smallest eigenvalue (e.g. |b| where H̃ = bᵀu_g + …; zero
+      // only where the direction is singular).
+      for (const std::vector<int>& g : problem.phase_options(k).unit_vector_controls) {
+        const Eigen::Index q = static_cast<Eigen::Index>(g.size());
+        Eigen::MatrixXd v(q, 1), h(q, q);
+        double ub = 0.0;
+        for (Eigen::Index a = 0; a < q; ++a) {
+          v(a, 0) = u(g[a]);
+          ub += u(g[a]) * s.sigma(g[a], j);
+          for (Eigen::Index c = 0; c < q; ++c) h(a, c) = e.hessian(g[a], g[c]);
+        }
+        h.diagonal().array() -= ub;
+        const Eigen::MatrixXd Z =
+            Eigen::MatrixXd(Eigen::HouseholderQR<Eigen::MatrixXd>(v).householderQ()).rightCols(q - 1);
+        const double c = std::abs(
+            Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd>(Z.transpose() * h * Z, Eigen::EigenvaluesOnly)
+                .eigenvalues()
+                .minCoeff());
+        for (int i : g) s.curvature(i, j) = c;
+      }
       continue;
     }
     // No costates here: H is affine in u_i for every λ only if L and each
@@ -65,6 +90,10 @@ PhaseSeries evaluate_series(const OcpProblem& problem, int k, const PhaseTraject
         largest(i) = std::max(largest(i), std::abs(e.hessian(i, i)));
     }
     if (finite) s.curvature.col(j) = largest;
+    // Unit-norm groups: H affine in u_g is no singular arc on the sphere;
+    // without costates nothing tells (NaN: no evidence of a singular arc).
+    for (const std::vector<int>& g : problem.phase_options(k).unit_vector_controls)
+      for (int i : g) s.curvature(i, j) = kNaN;
   }
   return s;
 }

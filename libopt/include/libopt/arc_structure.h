@@ -13,7 +13,10 @@
 //     H̃ = L̃ + λ̃ᵀ f̃ the scaled Hamiltonian (libopt/scaling.h) evaluated by
 //     the phase's AD at the trajectory's (t, x, u, λ). Without costates
 //     (empty or NaN λ) the control is singular only if L and every f_k are
-//     affine in it, i.e. H is affine for any costate.
+//     affine in it, i.e. H is affine for any costate. A component of a
+//     unit-norm group (PhaseOptions::unit_vector_controls) uses the
+//     Lagrangian's curvature on the group's sphere instead (|b| when H̃ =
+//     bᵀu_g + …), NaN without costates.
 // Consecutive points of one class form an arc. Switching times:
 //   * between opposite bounds: the zero of the switching function H̃_u,
 //     interpolated linearly between the two points where it changes sign

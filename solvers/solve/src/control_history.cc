@@ -23,9 +23,24 @@ ControlHistory::ControlHistory(const OcpProblem& problem, int phase, const Phase
                                   : Eigen::VectorXd::Constant(m, -std::numeric_limits<double>::infinity());
   upper_ = o.control_upper.size() ? o.control_upper
                                   : Eigen::VectorXd::Constant(m, std::numeric_limits<double>::infinity());
+  groups_ = o.unit_vector_controls;
 }
 
 Eigen::VectorXd ControlHistory::operator()(double t) const {
+  Eigen::VectorXd u = interpolate(t);
+  // Unit-norm groups: the interpolant of unit vectors is shorter between
+  // the points; the direction is what the statement flies.
+  for (const std::vector<int>& g : groups_) {
+    double norm = 0.0;
+    for (int c : g) norm += u(c) * u(c);
+    norm = std::sqrt(norm);
+    if (norm > 0)
+      for (int c : g) u(c) /= norm;
+  }
+  return u;
+}
+
+Eigen::VectorXd ControlHistory::interpolate(double t) const {
   const Eigen::Index n = t_.size(), m = u_.rows();
   Eigen::VectorXd out(m);
   if (m == 0) return out;

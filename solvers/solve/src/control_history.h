@@ -5,7 +5,8 @@
 // as a turn. Points that come in (node, midpoint, node) triples — the
 // direct path's Hermite–Simpson mesh — are interpolated by the quadratic
 // through each triple, the control the NLP itself integrated; other meshes
-// by C¹ piecewise cubics (Catmull–Rom slopes).
+// by C¹ piecewise cubics (Catmull–Rom slopes). Unit-norm control groups
+// (PhaseOptions::unit_vector_controls) are renormalised after interpolation.
 #include <vector>
 
 #include <Eigen/Core>
@@ -22,10 +23,12 @@ class ControlHistory {
   Eigen::VectorXd operator()(double t) const;
 
  private:
+  Eigen::VectorXd interpolate(double t) const;  // before renormalising groups
   Eigen::VectorXd t_;
   Eigen::MatrixXd u_;  // controls × points (unwrapped)
   Eigen::VectorXd lower_, upper_;
   bool triples_ = false;
+  std::vector<std::vector<int>> groups_;  // unit-norm control groups
 };
 
 }  // namespace libopt

@@ -15,7 +15,9 @@
 // point minimise the scaled defect ‖(ẋ_guess − f(t, x, u)) T/D‖² within
 // the control bounds (projected Gauss–Newton with a small pull towards the
 // middle of the bounds), so the direct path starts from controls that fly
-// roughly the guessed states.
+// roughly the guessed states. Unit-norm control groups stay on their
+// sphere: the Gauss–Newton step is taken in its tangent space and the
+// group renormalised (from equal components where nothing else is known).
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -151,6 +153,42 @@ Eigen::VectorXd event_states(const OcpProblem& problem, const EventLayout& l) {
   return z;
 }
 
+// Scales each unit-norm group of `u` to norm 1 (equal components if zero).
+void normalize_groups(const PhaseOptions& o, Eigen::VectorXd* u) {
+  for (const std::vector<int>& g : o.unit_vector_controls) {
+    double norm = 0.0;
+    for (int c : g) norm += (*u)(c) * (*u)(c);
+    norm = std::sqrt(norm);
+    for (int c : g) (*u)(c) = norm > 0 ? (*u)(c) / norm : 1.0 / std::sqrt(static_cast<double>(g.size()));
+  }
+}
+
+// Columns spanning the directions u may move in: unit vectors of the
+// ungrouped controls, each group's tangent space at u_g (|u_g| = 1).
+Eigen::MatrixXd free_directions(const PhaseOptions& o, const Eigen::VectorXd& u) {
+  const Eigen::Index nu = u.size();
+  std::vector<bool> grouped(static_cast<size_t>(nu), false);
+  Eigen::Index r = nu;
+  for (const std::vector<int>& g : o.unit_vector_controls) {
+    for (int c : g) grouped[c] = true;
+    --r;
+  }
+  Eigen::MatrixXd B = Eigen::MatrixXd::Zero(nu, r);
+  Eigen::Index col = 0;
+  for (Eigen::Index c = 0; c < nu; ++c)
+    if (!grouped[c]) B(c, col++) = 1.0;
+  for (const std::vector<int>& g : o.unit_vector_controls) {
+    const Eigen::Index k = static_cast<Eigen::Index>(g.size());
+    Eigen::MatrixXd v(k, 1);
+    for (Eigen::Index a = 0; a < k; ++a) v(a, 0) = u(g[a]);
+    // Householder QR of u_g: Q's other columns are orthonormal and ⟂ u_g.
+    const Eigen::MatrixXd Q = Eigen::HouseholderQR<Eigen::MatrixXd>(v).householderQ();
+    for (Eigen::Index j = 1; j < k; ++j, ++col)
+      for (Eigen::Index a = 0; a < k; ++a) B(g[a], col) = Q(a, j);
+  }
+  return B;
+}
+
 // Controls that best fly the guessed state rate at one point.
 Eigen::VectorXd fit_control(const OcpProblem& problem, int k, double t, const Eigen::VectorXd& x,
                             const Eigen::VectorXd& xdot, const Eigen::VectorXd& start) {
@@ -162,6 +200,8 @@ Eigen::VectorXd fit_control(const OcpProblem& problem, int k, double t, const Ei
   Eigen::VectorXd mid(nu);
   for (int c = 0; c < nu; ++c) mid(c) = middle(lo(c), hi(c));
   Eigen::VectorXd u = start;
+  const bool groups = !o.unit_vector_controls.empty();
+  if (groups) normalize_groups(o, &u);
   constexpr double kPull = 1e-6;
   for (int it = 0; it < 20; ++it) {
     PhaseEvaluation e;
@@ -172,12 +212,19 @@ Eigen::VectorXd fit_control(const OcpProblem& problem, int k, double t, const Ei
     Eigen::MatrixXd H = J.transpose() * J;
     H.diagonal().array() += kPull + 1e-9 * (1.0 + H.diagonal().maxCoeff());
     const Eigen::VectorXd g = J.transpose() * r + kPull * (u - mid);
-    Eigen::VectorXd step = -H.ldlt().solve(g);
+    Eigen::VectorXd step;
+    if (groups) {
+      const Eigen::MatrixXd B = free_directions(o, u);
+      step = B * (-(B.transpose() * H * B).ldlt().solve(B.transpose() * g));
+    } else {
+      step = -H.ldlt().solve(g);
+    }
     if (!step.allFinite()) break;
     // Angles: no step beyond a radian at a time.
     const double big = step.lpNorm<Eigen::Infinity>();
     if (big > 1.0) step /= big;
-    const Eigen::VectorXd next = (u + step).cwiseMax(lo).cwiseMin(hi);
+    Eigen::VectorXd next = (u + step).cwiseMax(lo).cwiseMin(hi);
+    if (groups) normalize_groups(o, &next);
     const double change = (next - u).lpNorm<Eigen::Infinity>();
     u = next;
     if (change < 1e-10 * (1.0 + u.lpNorm<Eigen::Infinity>())) break;
@@ -293,6 +340,7 @@ Guess default_guess(const OcpProblem& problem, int points) {
     const Eigen::VectorXd clo = bound_or(o.control_lower, nu, -INFINITY), chi = bound_or(o.control_upper, nu, INFINITY);
     Eigen::VectorXd u(nu);
     for (int c = 0; c < nu; ++c) u(c) = middle(clo(c), chi(c));
+    normalize_groups(o, &u);
     for (int j = 0; j < points; ++j) {
       const double s = p.tau(j);
       p.x.col(j) = ((1.0 - s) * xa + s * xb).cwiseMax(lo).cwiseMin(hi);

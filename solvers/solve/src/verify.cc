@@ -82,9 +82,9 @@ void check_events(const OcpProblem& problem, const OcpTrajectory& tr, const Veri
 
 void check_path_and_bounds(const OcpProblem& problem, const OcpTrajectory& tr,
                            const VerifyTolerances& tol, Verification* v) {
-  double g_worst = -INFINITY, b_worst = 0.0;
-  std::string g_where = "none", b_where = "none";
-  bool any_g = false, any_b = false;
+  double g_worst = -INFINITY, b_worst = 0.0, n_worst = 0.0;
+  std::string g_where = "none", b_where = "none", n_where = "none";
+  bool any_g = false, any_b = false, any_n = false;
   for (int k = 0; k < problem.num_phases(); ++k) {
     const PhaseModel& m = problem.phase(k);
     const PhaseOptions& o = problem.phase_options(k);
@@ -119,8 +119,21 @@ void check_path_and_bounds(const OcpProblem& problem, const OcpTrajectory& tr,
       };
       bound(o.state_lower, o.state_upper, p.x.col(j), "x");
       bound(o.control_lower, o.control_upper, p.u.col(j), "u");
+      // Unit-norm groups: | |u_g| − 1 | (NaN fails).
+      for (size_t a = 0; a < o.unit_vector_controls.size(); ++a) {
+        any_n = true;
+        double sq = 0.0;
+        for (int c : o.unit_vector_controls[a]) sq += p.u(c, j) * p.u(c, j);
+        const double d = std::abs(std::sqrt(sq) - 1.0);
+        if (!(d <= n_worst)) {
+          n_worst = std::isfinite(d) ? d : INFINITY;
+          n_where = "phase " + std::to_string(k) + " unit_vector_controls[" + std::to_string(a) + "] at t = " +
+                    fmt("%.6g s", p.t(j));
+        }
+      }
     }
   }
+  if (any_n) add(v, "unit_vectors", n_worst, tol.bound, "largest | |u_g| - 1 | at " + n_where);
   if (any_g) add(v, "path_constraints", g_worst, tol.path_constraint, "largest g at " + g_where);
   if (any_b) add(v, "bounds", b_worst, tol.bound, "largest violation at " + b_where);
 }
@@ -186,7 +199,9 @@ void check_hamiltonian(const OcpProblem& problem, const OcpTrajectory& tr, const
     }
   }
   if (any) add(v, "transversality", worst, tol.transversality, "largest at " + where);
-  // Legendre–Clebsch on the controls off their bounds.
+  // Legendre–Clebsch on the controls off their bounds; for unit-norm
+  // groups the trajectory's Huu_min is the Lagrangian's Hessian on the
+  // spheres' tangent spaces (see ControlSolution::reduced_hessian).
   double curvature = INFINITY;
   std::string cwhere = "every control at a bound";
   for (int k = 0; k < N; ++k) {
@@ -202,7 +217,8 @@ void check_hamiltonian(const OcpProblem& problem, const OcpTrajectory& tr, const
   if (controls && std::isfinite(curvature)) {
     // Reported as "−curvature ≤ −min": the check passes when H_uu exceeds the minimum.
     VerificationCheck c{"legendre_clebsch", curvature, tol.min_curvature, curvature > tol.min_curvature,
-                        "smallest eigenvalue of scaled H_uu (must exceed the threshold), at " + cwhere};
+                        "smallest eigenvalue of scaled H_uu (on the tangent spaces of unit-norm groups; "
+                        "must exceed the threshold), at " + cwhere};
     v->checks.push_back(std::move(c));
   }
 }

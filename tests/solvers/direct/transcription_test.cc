@@ -11,6 +11,7 @@
 #include "libopt/problems/orbit_raising.h"
 #include "transcription.h"
 #include "two_phase_jump.h"
+#include "unit_vector_orbit.h"
 
 using namespace libopt;
 using libopt::direct_internal::Transcription;
@@ -303,4 +304,22 @@ TEST_CASE("direct NLP derivatives match finite differences: free static paramete
     CHECK(c.jac < 1e-7);
     CHECK(c.hess < 1e-6);
   }
+}
+
+TEST_CASE("direct NLP derivatives match finite differences: a unit-vector control group") {
+  // |u_g|^2 - 1 = 0 at every node and midpoint: 9 points on 5 nodes.
+  const OcpProblem ocp = testing::make_unit_vector_orbit();
+  const Transcription nlp(ocp, {Eigen::VectorXd::LinSpaced(5, 0.0, 1.0)});
+  CHECK(nlp.num_variables() == 9 * 6);
+  CHECK(nlp.num_constraints() == 4 * 2 * 4 + 9 + 4 + 2);
+  CHECK(nlp.constraint_name(nlp.unit_row(0, 3)) == "phase 0 point 3 unit vector 0 (|u_g|^2 - 1)");
+  // The initial point's controls are unit vectors.
+  const Eigen::VectorXd x0 = nlp.initial_point(nullptr);
+  for (int i = 0; i < nlp.num_points(0); ++i)
+    CHECK(x0.segment(nlp.control_index(0, i), 2).norm() == Approx(1.0).epsilon(1e-15));
+  const Check c = check_derivatives(nlp, 6);
+  INFO("grad " << c.grad << " jac " << c.jac << " hess " << c.hess);
+  CHECK(c.grad < 1e-7);
+  CHECK(c.jac < 1e-7);
+  CHECK(c.hess < 1e-6);
 }

@@ -7,7 +7,11 @@
 //    costates: H̃ constant in an autonomous phase (spread), and at every
 //    free event time the transversality value H̃(t⁻) − H̃(t⁺) + ∂Φ̃/∂t̃ = 0;
 //    a phase between fixed event times may have any constant H̃;
-//  - Legendre–Clebsch: H̃_uu positive definite on controls off their bounds;
+//  - unit-norm control groups (PhaseOptions::unit_vector_controls):
+//    "unit_vectors", | |u_g| − 1 | ≤ bound at every point;
+//  - Legendre–Clebsch: H̃_uu positive definite on controls off their bounds
+//    (for unit-norm groups: the Lagrangian's Hessian on the tangent space
+//    of the sphere, PhaseTrajectory::Huu_min as the indirect path computes it);
 //  - re-simulation: the controls (C¹ cubic interpolation of the trajectory's
 //    points, angles unwrapped) are flown through every phase with CVODES at
 //    tight tolerance from the trajectory's initial state, through every
