@@ -161,7 +161,8 @@ TEST_CASE("sphere control solve: H affine in a 3-D unit vector gives -b/|b| exac
   CHECK((c.tangent.transpose() * c.u).norm() < 1e-15);
   CHECK((c.tangent.transpose() * c.tangent - Eigen::Matrix2d::Identity()).norm() < 1e-15);
   CHECK((c.reduced_hessian - b.norm() * Eigen::Matrix2d::Identity()).norm() < 1e-14 * b.norm());
-  CHECK(c.H == Approx(-b.norm()).epsilon(1e-14));
+  // H̃ = bᵀu + the control-free drift: −|b| + H̃(u = 0).
+  CHECK(c.H == Approx(-b.norm() + scaled_h(bvp, t, x, lambda, Eigen::Vector3d::Zero())).epsilon(1e-14));
 }
 
 TEST_CASE("sphere control solve: b = 0 leaves the direction undetermined (kIndependent)", "[control][unit_vector]") {
@@ -290,7 +291,7 @@ TEST_CASE("unit-norm groups: bad declarations are rejected with a message saying
   auto message = [](PhaseOptions o) {
     const OcpProblem ocp = one_phase(Affine3{}, std::move(o));
     const std::string why = ocp.validate();
-    CHECK_THROWS_AS(IndirectMpbvp(ocp), std::invalid_argument);
+    if (!why.empty()) CHECK_THROWS_AS(IndirectMpbvp(ocp), std::invalid_argument);
     return why;
   };
   CHECK(message(grouped({{0, 1, 2}})).empty());
