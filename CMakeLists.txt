@@ -18,6 +18,7 @@ endif()
 option(LIBOPT_BUILD_TESTS "Build the Catch2 test suite" ON)
 option(LIBOPT_BUILD_EXAMPLES "Build the command-line drivers" ON)
 option(LIBOPT_BUILD_BENCHMARKS "Build the benchmark harness" ON)
+option(LIBOPT_BUILD_PROFILING "With the benchmarks: also the Google Benchmark micro-benchmarks and the profiling driver (no test runs them; the sanitizer test build leaves them out)" ON)
 option(LIBOPT_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(LIBOPT_WERROR "Treat compiler warnings as errors (CI); third-party headers are SYSTEM, so only this project's code can fail it" OFF)
 

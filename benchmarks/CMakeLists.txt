@@ -1,5 +1,9 @@
 # Benchmark harness (libopt_bench) and Google Benchmark micro-benchmarks.
-foreach(part harness micro profile)
+set(parts harness)
+if(LIBOPT_BUILD_PROFILING)
+  list(APPEND parts micro profile)
+endif()
+foreach(part ${parts})
   if(EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/${part}/CMakeLists.txt")
     add_subdirectory(${part})
   endif()
