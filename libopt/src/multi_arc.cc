@@ -475,40 +475,4 @@ ArcConditions MultiArcProblem::check(const OcpTrajectory& ex) const {
   return r;
 }
 
-MpbvpSolution indirect_guess(const IndirectMpbvp& bvp, const Guess& guess) {
-  const OcpProblem& problem = bvp.problem();
-  const std::string why = guess.validate(problem);
-  if (!why.empty()) throw std::invalid_argument("indirect_guess: " + why);
-  const int N = problem.num_phases();
-  MpbvpSolution s;
-  s.phases.resize(N);
-  for (int k = 0; k < N; ++k) {
-    const GuessPhase& p = guess.phases[k];
-    const ScaledPhase& sp = bvp.scaled_phase(k);
-    const int n = problem.num_states(k);
-    s.phases[k].tau = guess.phase_tau(k);
-    s.phases[k].y.setZero(bvp.dimension(k), p.num_points());
-    for (int j = 0; j < p.num_points(); ++j) {
-      s.phases[k].y.col(j).head(n) = p.x.col(j).cwiseQuotient(sp.state_scale());
-      if (p.lambda.cols() == p.x.cols()) s.phases[k].y.col(j).tail(n) = sp.scaled_costate(p.lambda.col(j));
-    }
-  }
-  s.parameters = Eigen::VectorXd::Zero(bvp.num_parameters());
-  for (int e = 0; e <= N; ++e) {
-    if (bvp.time_parameter(e) >= 0) {
-      const double t = guess.event_times.size() ? guess.event_times(e) : problem.event_time(e).value;
-      s.parameters(bvp.time_parameter(e)) = t / problem.time_scale();
-    }
-    if (static_cast<int>(guess.nu.size()) == problem.num_events() &&
-        guess.nu[e].size() == problem.event(e).num_constraints())
-      s.parameters.segment(bvp.multiplier_offset(e), problem.event(e).num_constraints()) =
-          guess.nu[e].cwiseProduct(problem.constraint_scale(e)) / problem.cost_scale();
-  }
-  for (int j = 0; j < bvp.num_free_parameters(); ++j) {
-    const int i = problem.free_parameters()[j];
-    s.parameters(bvp.free_parameter_index(j)) = problem.parameter(i).value / problem.parameter(i).scale;
-  }
-  return s;
-}
-
 }  // namespace libopt

@@ -42,6 +42,7 @@
 
 #include "libopt/guess.h"
 #include "libopt/indirect.h"
+#include "libopt/indirect_guess.h"
 #include "libopt/mpbvp.h"
 #include "libopt/ocp.h"
 #include "libopt/trajectory.h"
@@ -123,10 +124,5 @@ class MultiArcProblem {
   std::vector<int> event_map_;     // original event → expanded event
   std::vector<int> first_arc_;     // original phase → its first arc
 };
-
-// The MPBVP start of an indirect problem from a guess in physical units:
-// y = (x̃, λ̃_p = 0, λ̃) on the guess's mesh, P from its event times and ν
-// (zeros where it has none).
-MpbvpSolution indirect_guess(const IndirectMpbvp& bvp, const Guess& guess);
 
 }  // namespace libopt

@@ -6,6 +6,7 @@
 #include <string>
 
 #include "libopt/indirect.h"
+#include "libopt/indirect_guess.h"
 #include "libopt/solve.h"
 
 namespace libopt {
@@ -16,9 +17,6 @@ struct IndirectOutcome {
   SolveStep step;
 };
 
-// y = (x̃, λ̃) on the guess's mesh (λ̃ = 0 where the guess has no costates),
-// P = [free event times (scaled); ν̃ per event from the guess's ν or 0].
-MpbvpSolution to_mpbvp_guess(const IndirectMpbvp& bvp, const Guess& guess);
 
 IndirectOutcome run_collocation(const IndirectMpbvp& bvp, const MpbvpSolution& start, const SolveOptions& options,
                                 const std::string& label);

@@ -255,7 +255,7 @@ void run_strategy(const OcpProblem& stated, const Guess& guess, Attempts& a) {
       run.say("indirect", describe(stated, held) + " (the guess's value)");
     }
     for (const HeldParameter& h : held) a.held.push_back(h.index);
-    IndirectOutcome c = run_collocation(*use, to_mpbvp_guess(*use, held_guess), run.options(), "collocation");
+    IndirectOutcome c = run_collocation(*use, indirect_guess(*use, held_guess), run.options(), "collocation");
     run.add(c.step);
     if (!c.converged && run.options().homotopy_fallback && stated.homotopy_parameter() >= 0 && !run.cancelled()) {
       c = run_indirect_homotopy(held_problem, held_guess, run.options(),
