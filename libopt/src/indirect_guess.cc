@@ -26,8 +26,8 @@ MpbvpSolution indirect_guess(const IndirectMpbvp& bvp, const Guess& guess) {
       const double t = guess.event_times.size() ? guess.event_times(e) : problem.event_time(e).value;
       s.parameters(bvp.time_parameter(e)) = t / problem.time_scale();
     }
-    if (static_cast<int>(guess.nu.size()) == problem.num_events()) {
-      const int nc = problem.event(e).num_constraints();
+    const int nc = problem.event(e).num_constraints();
+    if (static_cast<int>(guess.nu.size()) == problem.num_events() && guess.nu[e].size() == nc) {
       // ν̃ = ν C / J (see libopt/scaling.h).
       s.parameters.segment(bvp.multiplier_offset(e), nc) =
           guess.nu[e].cwiseProduct(problem.constraint_scale(e)) / problem.cost_scale();
