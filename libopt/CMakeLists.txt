@@ -13,6 +13,7 @@ add_library(libopt_core
   src/guess.cc
   src/arc_structure.cc
   src/multi_arc.cc
+  src/control_rate.cc
 )
 add_library(libopt::core ALIAS libopt_core)
 set_target_properties(libopt_core PROPERTIES EXPORT_NAME core OUTPUT_NAME libopt_core)

@@ -7,6 +7,7 @@
 #include <stdexcept>
 
 #include "libopt/arc_structure.h"
+#include "libopt/control_rate.h"
 #include "libopt/event.h"
 #include "libopt/scaling.h"
 #include "libopt/switching.h"
@@ -270,7 +271,9 @@ IndirectOptions MultiArcProblem::indirect_options(IndirectOptions base) const {
   return base;
 }
 
-OcpProblem MultiArcProblem::direct_problem() const {
+OcpProblem MultiArcProblem::direct_problem(double rate_weight) const {
+  if (!(rate_weight >= 0.0) || !std::isfinite(rate_weight))
+    throw std::invalid_argument("multi-arc: the singular arcs' rate weight must be finite and non-negative");
   // Rebuilt rather than copied: OcpProblem has no setter for phase options.
   OcpProblem d;
   d.set_time_scale(expanded_.time_scale());
@@ -281,10 +284,65 @@ OcpProblem MultiArcProblem::direct_problem() const {
     PhaseOptions o = expanded_.phase_options(a);
     if (arcs_[a].kind == ArcKind::kLowerBound) o.control_upper = o.control_lower;
     if (arcs_[a].kind == ArcKind::kUpperBound) o.control_lower = o.control_upper;
+    if (arcs_[a].kind == ArcKind::kSingular && rate_weight > 0.0) {
+      const int n = expanded_.num_states(a), c = arcs_[a].control;
+      const double lo = o.control_lower(c), hi = o.control_upper(c), range = hi - lo;
+      // L = c w² with J̃ = ε ∫ (dũ/dt̃)² dt̃: c = ε J T / range².
+      const double T = expanded_.time_scale(), J = expanded_.cost_scale();
+      auto grow = [n](Eigen::VectorXd v, double fill, double last) {
+        if (v.size() == 0) v = Eigen::VectorXd::Constant(n, fill);
+        v.conservativeResize(n + 1);
+        v(n) = last;
+        return v;
+      };
+      o.state_scale = grow(o.state_scale, 1.0, std::max(std::abs(lo), std::abs(hi)));
+      o.state_lower = grow(o.state_lower, -INFINITY, lo);
+      o.state_upper = grow(o.state_upper, INFINITY, hi);
+      o.control_lower(c) = -INFINITY;
+      o.control_upper(c) = INFINITY;
+      const std::string name = c < static_cast<int>(o.control_names.size()) ? o.control_names[c] : "u";
+      if (!o.state_names.empty()) o.state_names.push_back(name);
+      if (c < static_cast<int>(o.control_names.size())) o.control_names[c] = "d" + name + "/dt";
+      d.add_phase(make_control_rate_phase(expanded_.phase_model(a), c, rate_weight * J * T / (range * range)), o);
+      d.set_event(a + 1, expanded_.event_model(a + 1), expanded_.event_time(a + 1), expanded_.event_options(a + 1));
+      continue;
+    }
     d.add_phase(expanded_.phase_model(a), o);
     d.set_event(a + 1, expanded_.event_model(a + 1), expanded_.event_time(a + 1), expanded_.event_options(a + 1));
   }
   return d;
+}
+
+OcpTrajectory MultiArcProblem::unregularised(const OcpTrajectory& r) const {
+  OcpTrajectory out = r;
+  for (int a = 0; a < num_arcs() && a < static_cast<int>(out.phases.size()); ++a) {
+    PhaseTrajectory& p = out.phases[a];
+    const int n = expanded_.num_states(a);
+    if (p.x.rows() != n + 1 || arcs_[a].control < 0) continue;
+    p.u.row(arcs_[a].control) = p.x.row(n);
+    p.x.conservativeResize(n, Eigen::NoChange);
+    if (p.lambda.rows() == n + 1) p.lambda.conservativeResize(n, Eigen::NoChange);
+    p.H.resize(0);
+    p.Huu_min.resize(0);
+  }
+  return out;
+}
+
+double MultiArcProblem::rate_penalty(const OcpTrajectory& r, double rate_weight) const {
+  double total = 0.0;
+  for (int a = 0; a < num_arcs() && a < static_cast<int>(r.phases.size()); ++a) {
+    const PhaseTrajectory& p = r.phases[a];
+    const int n = expanded_.num_states(a), c = arcs_[a].control;
+    if (p.x.rows() != n + 1 || c < 0) continue;
+    const PhaseOptions& o = expanded_.phase_options(a);
+    const double range = o.control_upper(c) - o.control_lower(c);
+    const double coefficient = rate_weight * expanded_.cost_scale() * expanded_.time_scale() / (range * range);
+    for (Eigen::Index j = 0; j + 2 < p.t.size(); j += 2) {
+      const double w0 = p.u(c, j), wm = p.u(c, j + 1), w1 = p.u(c, j + 2);
+      total += coefficient * (p.t(j + 2) - p.t(j)) / 6.0 * (w0 * w0 + 4.0 * wm * wm + w1 * w1);
+    }
+  }
+  return total;
 }
 
 Guess MultiArcProblem::split(const Guess& g) const {

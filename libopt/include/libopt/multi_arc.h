@@ -86,8 +86,24 @@ class MultiArcProblem {
   const OcpProblem& expanded() const { return expanded_; }
   // The control laws of the arcs (for IndirectMpbvp(expanded(), ...)).
   IndirectOptions indirect_options(IndirectOptions base = {}) const;
-  // expanded() with the bang arcs' control pinned to their bound.
-  OcpProblem direct_problem() const;
+  // expanded() with the bang arcs' control pinned to their bound. With
+  // rate_weight ε > 0 the singular arcs are regularised for the direct
+  // path: on each the control becomes a state driven by its rate w
+  // (libopt/control_rate.h), within the control's bounds, with the cost
+  //   J̃ += ε ∫ (dũ/dt̃)² dt̃,   ũ = u / (u_max − u_min), t̃ = t / T
+  // (scaled units of libopt/scaling.h): the transcription's singular
+  // control cannot ring, and the junction of a singular arc, where the
+  // unregularised objective is flat, is where the smooth control meets
+  // the bang arc. The answer of the stated problem is the limit ε → 0
+  // (solve_multi_arc continues ε down, warm-started).
+  OcpProblem direct_problem(double rate_weight = 0.0) const;
+  // A trajectory of direct_problem(ε > 0) as one of expanded(): the control
+  // of a regularised arc is its state again (costate rows dropped).
+  OcpTrajectory unregularised(const OcpTrajectory& regularised) const;
+  // The regularisation term of J (physical) along a direct solution of
+  // direct_problem(ε): Simpson's rule on its (node, midpoint, node) points,
+  // as the transcription integrates running costs.
+  double rate_penalty(const OcpTrajectory& regularised, double rate_weight) const;
 
   int num_arcs() const { return static_cast<int>(arcs_.size()); }
   int arc_phase(int arc) const { return arcs_[arc].phase; }  // original phase

@@ -10,6 +10,7 @@
 #include <stdexcept>
 
 #include "indirect_steps.h"
+#include "ipopt_lock.h"
 #include "libopt/arc_structure.h"
 #include "libopt/indirect.h"
 
@@ -47,12 +48,6 @@ class Run {
 };
 
 #if LIBOPT_SOLVE_HAS_DIRECT
-// Ipopt with MUMPS is not re-entrant: one direct solve at a time per process.
-std::mutex& ipopt_mutex() {
-  static std::mutex m;
-  return m;
-}
-
 struct DirectOutcome {
   DirectResult result;
   OcpTrajectory trajectory;

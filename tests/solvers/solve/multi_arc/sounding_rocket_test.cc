@@ -4,6 +4,7 @@
 #include <catch2/catch.hpp>
 
 #include <cmath>
+#include <iomanip>
 
 #include "libopt/arc_structure.h"
 #include "libopt/multi_arc_solve.h"
@@ -34,7 +35,7 @@ TEST_CASE("multi-arc: sounding rocket, bang-singular-bang", "[multi_arc][singula
   REQUIRE(r.indirect.solved);
   const Eigen::VectorXd& ti = r.indirect.trajectory.event_times;
   const Eigen::VectorXd& td = r.direct.trajectory.event_times;
-  WARN("sounding rocket: indirect J = " << r.indirect.objective << " switches " << ti(1) << ", " << ti(2)
+  WARN(std::setprecision(10) << "sounding rocket: indirect J = " << r.indirect.objective << " switches " << ti(1) << ", " << ti(2)
                                         << ", t_f " << ti(3) << "; direct J = " << r.direct.objective << " switches "
                                         << td(1) << ", " << td(2) << ", t_f " << td(3) << "; kelley "
                                         << r.conditions.kelley << ", |S| singular " << r.conditions.singular_residual
@@ -42,18 +43,45 @@ TEST_CASE("multi-arc: sounding rocket, bang-singular-bang", "[multi_arc][singula
                                         << r.indirect.step.wall_time_s << " s; "
                                         << r.indirect.verification.failures());
   CHECK(r.indirect.verification.passed);
-  // Measured: apogee 81784.0 m, switches 18.9492 s and 58.5738 s, t_f
-  // 160.281 s. The direct re-solve on the structure agrees on the apogee
-  // to 5.0e-6 but not on the switching times (13.85 s, 60.98 s): the
-  // objective is flat in the junction position of a singular arc, and the
-  // transcription's singular control is not determined (see docs/bang-bang.md).
-  CHECK(std::abs(-r.indirect.objective - 81784.0) < 0.5);
-  CHECK(std::abs(ti(1) - 18.9492) < 1e-3);
-  CHECK(std::abs(ti(2) - 58.5738) < 1e-3);
-  CHECK(std::abs(ti(3) - 160.281) < 1e-2);
-  CHECK(std::abs(r.direct.objective / r.indirect.objective - 1.0) < 1e-5);
-  (void)td;
+  // Measured: apogee 81784.007 m, switches 18.94917 s and 58.57376 s, t_f
+  // 160.28126 s (indirect, verified).
+  CHECK(std::abs(-r.indirect.objective - 81784.007) < 0.01);
+  CHECK(std::abs(ti(1) - 18.94917) < 1e-4);
+  CHECK(std::abs(ti(2) - 58.57376) < 1e-4);
+  CHECK(std::abs(ti(3) - 160.28126) < 1e-3);
   // The singular arc is at least 20 % of the powered flight.
   CHECK((ti(2) - ti(1)) / ti(2) > 0.2);
   CHECK(r.conditions.kelley > 0.0);
+  // The direct re-solve, regularised on the singular arc (control-rate
+  // weight continued 1e-2 → 1e-7), agrees with the indirect answer within
+  // the acceptance figures: objective 1e-6, switching times 1e-4 relative
+  // (measured 8.8e-8; 3.4e-6 and 8.5e-5: the exit junction's error falls
+  // like the square root of the weight), and re-simulates.
+  CHECK(r.direct.rate_weight == 1e-7);
+  CHECK_FALSE(r.direct.ringing);
+  CHECK(std::abs(r.direct.objective / r.indirect.objective - 1.0) < 1e-6);
+  CHECK(std::abs(td(1) / ti(1) - 1.0) < 1e-4);
+  CHECK(std::abs(td(2) / ti(2) - 1.0) < 1e-4);
+  CHECK(std::abs(td(3) / ti(3) - 1.0) < 1e-6);
+  CHECK(r.direct.verification.passed);
+  CHECK_THAT(r.direct.remarks, Catch::Contains("regularised"));
+}
+
+TEST_CASE("multi-arc: sounding rocket, the unregularised direct re-solve rings and says so",
+          "[multi_arc][singular][rocket]") {
+  const OcpProblem ocp = sounding_rocket::make_problem();
+  // The structure itself (no direct solve needed for the test's point).
+  const std::vector<ArcPlan> plans{
+      ArcPlan{0, 0, {ArcKind::kUpperBound, ArcKind::kSingular, ArcKind::kLowerBound}, {17.0, 60.0}}};
+  MultiArcOptions mo;
+  mo.singular_rate_weights.clear();
+  mo.indirect = false;
+  const MultiArcResult r = solve_multi_arc(ocp, plans, default_guess(ocp), {}, mo);
+  INFO(r.direct.step.message);
+  REQUIRE(r.direct.solved);
+  CHECK(r.direct.rate_weight == 0.0);
+  CHECK(r.direct.ringing);
+  WARN("unregularised: J = " << r.direct.objective << ", switches " << r.direct.trajectory.event_times(1) << ", "
+                             << r.direct.trajectory.event_times(2) << "; " << r.direct.remarks);
+  CHECK_THAT(r.direct.remarks, Catch::Contains("rings") && Catch::Contains("singular_rate_weights"));
 }
