@@ -187,6 +187,27 @@ std::vector<ArcPlan> arc_plans(const std::vector<Arc>& arcs, const OcpProblem& p
   return plans;
 }
 
+std::vector<ArcPlan> bang_bang_plans(const std::vector<ArcPlan>& plans) {
+  std::vector<ArcPlan> out = plans;
+  bool changed = false;
+  for (ArcPlan& plan : out) {
+    for (size_t i = 1; i + 1 < plan.kinds.size();) {
+      const ArcKind a = plan.kinds[i - 1], b = plan.kinds[i + 1];
+      if (plan.kinds[i] == ArcKind::kSingular && is_bang(a) && is_bang(b) && a != b) {
+        const double middle = 0.5 * (plan.switching_times[i - 1] + plan.switching_times[i]);
+        plan.kinds.erase(plan.kinds.begin() + static_cast<long>(i));
+        plan.switching_times.erase(plan.switching_times.begin() + static_cast<long>(i));
+        plan.switching_times[i - 1] = middle;
+        changed = true;
+      } else {
+        ++i;
+      }
+    }
+  }
+  if (!changed) out.clear();
+  return out;
+}
+
 MultiArcProblem::MultiArcProblem(const OcpProblem& problem, std::vector<ArcPlan> plans)
     : original_(problem), plans_(std::move(plans)) {
   const std::string why = problem.validate();

@@ -63,6 +63,13 @@ struct ArcPlan {
 // on one singular arc (a coarse mesh rings onto the bound) and merged.
 std::vector<ArcPlan> arc_plans(const std::vector<Arc>& arcs, const OcpProblem& problem, std::string* why = nullptr);
 
+// The plans with every singular arc between two opposite bound arcs
+// replaced by one switch at its middle: a direct solution's bang–bang
+// switch spread over a few mesh points reads as a short singular arc (the
+// Hamiltonian is affine there too). The second candidate when the
+// detected plans do not solve or verify; empty when no plan changes.
+std::vector<ArcPlan> bang_bang_plans(const std::vector<ArcPlan>& plans);
+
 // What the switching-function checks of a solved multi-arc trajectory found
 // (scaled units: S̃ = (T/J) S, the Kelley value −∂S̈̃/∂u with t̃ derivatives).
 struct ArcConditions {

@@ -13,6 +13,9 @@
 #include "ipopt_lock.h"
 #include "libopt/arc_structure.h"
 #include "libopt/indirect.h"
+#if LIBOPT_SOLVE_HAS_DIRECT && LIBOPT_SOLVE_HAS_INDIRECT
+#include "libopt/multi_arc_solve.h"
+#endif
 
 namespace libopt {
 
@@ -215,6 +218,63 @@ struct Attempts {
   }
 };
 
+#if LIBOPT_SOLVE_HAS_DIRECT && LIBOPT_SOLVE_HAS_INDIRECT
+// kAuto on a bang–bang or bang–singular–bang structure (every arc of a
+// planned phase on a bound or singular): the multi-arc formulation solved
+// from the direct solution (libopt/multi_arc_solve.h). Its verified
+// indirect answer is returned merged into the stated phases, with the
+// verification of the expanded problem (one phase per arc: the control
+// is smooth on each, and H_uu = 0 on a singular arc is checked by Kelley's
+// condition instead of Legendre–Clebsch). True when it verified.
+bool multi_arc(const OcpProblem& stated, const DirectOutcome& d, Attempts& a) {
+  Run& run = a.run;
+  if (a.arcs.empty() || !stated.free_parameters().empty()) return false;
+  std::vector<ArcPlan> plans = arc_plans(a.arcs, stated);
+  if (plans.empty()) return false;
+  for (const ArcPlan& plan : plans)
+    for (ArcKind k : plan.kinds)
+      if (k == ArcKind::kInterior) return false;  // saturation of a regular control: the plain handoff
+  // The detected plans, then (when they do not verify) the same with the
+  // short singular arcs between opposite bounds read as switches.
+  const std::vector<ArcPlan> alternative = bang_bang_plans(plans);
+  MultiArcResult m;
+  bool verified = false;
+  for (const std::vector<ArcPlan>* candidate : std::vector<const std::vector<ArcPlan>*>{&plans, &alternative}) {
+    if (candidate->empty() || run.cancelled()) continue;
+    std::string arcs;
+    for (ArcKind k : candidate->front().kinds) arcs += (arcs.empty() ? "" : " - ") + arc_label(k);
+    if (!run.say("multi-arc", "solving on the structure " + arcs)) return false;
+    m = solve_multi_arc(stated, *candidate, to_guess(stated, d.trajectory), run.options());
+    for (const SolveStep& step : m.steps) run.add(step);
+    if (!m.direct.remarks.empty()) run.say("multi-arc", "direct on the structure: " + m.direct.remarks);
+    if (!m.indirect.solved || !m.formulation) {
+      a.note(m.indirect.step.status, "multi-arc: " + m.message);
+      continue;
+    }
+    const Verification& v = m.indirect.verification;
+    run.add({"verify (multi-arc)", v.passed ? Status::kConverged : Status::kUnverified,
+             v.passed ? "every check passed" : v.failures(), 0, 0, 0, 0, 0.0});
+    if (v.passed) {
+      verified = true;
+      break;
+    }
+    a.note(Status::kUnverified, "multi-arc: " + m.message);
+  }
+  if (!verified) return false;
+  const Verification& v = m.indirect.verification;
+  SolveResult* r = a.result;
+  r->method = "multi-arc " + std::string(run.options().method == SolveMethod::kShooting ? "shooting" : "collocation");
+  r->trajectory = m.formulation->merge(m.indirect.trajectory);
+  r->objective = m.indirect.objective;
+  r->verification = v;
+  r->verified = true;
+  a.have = true;
+  a.arcs = m.indirect.arcs;
+  a.structure = "solved on the structure " + m.formulation->describe(m.indirect.trajectory) + " (multi-arc)";
+  return true;
+}
+#endif
+
 void run_strategy(const OcpProblem& stated, const Guess& guess, Attempts& a) {
   Run& run = a.run;
   const SolveMethod method = run.options().method;
@@ -282,6 +342,8 @@ void run_strategy(const OcpProblem& stated, const Guess& guess, Attempts& a) {
     run.say("structure", std::string("not detected: ") + e.what());
   }
 #if LIBOPT_SOLVE_HAS_INDIRECT
+  if (method == SolveMethod::kAuto && multi_arc(stated, *d, a)) return;
+  if (run.cancelled()) return;
   const bool handoff = method == SolveMethod::kAuto ||
                        method == SolveMethod::kDirectThenCollocation || method == SolveMethod::kDirectThenShooting;
   if (handoff && bvp) {
@@ -357,11 +419,14 @@ SolveResult solve(const OcpProblem& problem, const SolveOptions& options, const 
   r.status = r.verified ? Status::kConverged : Status::kUnverified;
   r.message = r.verified ? "converged and verified (" + r.method + ")"
                          : "converged (" + r.method + ") but not verified: " + r.verification.failures();
-  const bool indirect_result = r.method == "collocation" || r.method == "shooting";
+  const bool indirect_result =
+      r.method == "collocation" || r.method == "shooting" || r.method.rfind("multi-arc", 0) == 0;
   if (indirect_result && !unenforced.empty())
     r.message += "; not enforced by the indirect path (" + unenforced + "), " +
                  (r.verified ? "satisfied by the solution" : "see the verification");
-  if (!a.structure.empty()) r.message += "; control structure of the direct solution: " + a.structure;
+  if (!a.structure.empty())
+    r.message += r.method.rfind("multi-arc", 0) == 0 ? "; " + a.structure
+                                                     : "; control structure of the direct solution: " + a.structure;
   finish(problem, &r, start);
   return r;
 }

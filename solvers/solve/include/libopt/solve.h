@@ -11,11 +11,21 @@
 //  2. if it fails and the problem declares a homotopy parameter: direct at
 //     the parameter's homotopy start, then continuation along it to the
 //     stated value (each step warm-started from the last);
-//  3. the direct solution's costate estimates (and free-parameter values)
+//  3. when the direct solution's control structure (libopt/arc_structure.h)
+//     is bang–bang or bang–singular–bang on phases with one bounded
+//     control (every arc of such a phase on a bound or singular, no free
+//     parameters): solve_multi_arc (libopt/multi_arc_solve.h) on that
+//     structure; its verified answer is returned (method "multi-arc
+//     collocation"), merged into the stated phases (a junction's time
+//     twice, the control's values on both sides), with the verification
+//     of the expanded problem plus the switching-function and Kelley
+//     checks, the solved arcs in SolveResult::arcs and the structure in
+//     the message; otherwise (or when it does not verify) step 4;
+//  4. the direct solution's costate estimates (and free-parameter values)
 //     start collocation (the handoff), which converges the exact indirect
 //     optimum; what the indirect path does not enforce (path constraints,
 //     state bounds, bounds of free parameters) verification checks;
-//  4. verify() the result; the first verified answer of (indirect,
+//  5. verify() the result; the first verified answer of (indirect,
 //     direct) is returned, else the best unverified one with its failures.
 // With a guess that has costates, kAuto tries collocation from it first
 // (as kCollocation does: if that fails and the problem declares a homotopy
@@ -121,7 +131,8 @@ struct SolveResult {
   std::string method;           // the path of the returned trajectory ("collocation", "direct", ...)
   OcpTrajectory trajectory;     // physical units
   Eigen::VectorXd free_parameters;  // values of the free parameters, in order
-  std::vector<Arc> arcs;        // switching structure (reserved)
+  std::vector<Arc> arcs;        // control structure: the direct solution's detected arcs, or the
+                                // solved arcs of a multi-arc answer
   NlpWarmStart nlp;             // the direct path's NLP point and multipliers (reserved)
   std::vector<SolveStep> steps;
   double wall_time_s = 0.0;     // statement to verified solution

@@ -6,6 +6,7 @@
 #include "libopt/multi_arc.h"
 #include "libopt/solvers/collocation.h"
 #include "libopt/solvers/shooting.h"
+#include "libopt/solve.h"
 #include "multi_arc_problems.h"
 
 using namespace libopt;
@@ -91,4 +92,20 @@ TEST_CASE("multi-arc: plans that do not fit are refused", "[multi_arc]") {
   // A singular arc needs the switching derivatives of make_switching_phase.
   CHECK_THROWS_WITH(MultiArcProblem(ocp, {ArcPlan{0, 0, {ArcKind::kLowerBound, ArcKind::kSingular}, {0.5}}}),
                     Catch::Contains("make_switching_phase"));
+}
+
+TEST_CASE("multi-arc: libopt::solve (kAuto, no guess) on the minimum-time double integrator", "[multi_arc][bang][solve]") {
+  const SolveResult r = solve(min_time_problem());
+  INFO(r.message << "\n" << r.full_report());
+  REQUIRE(r.verified);
+  CHECK(r.method == "multi-arc collocation");
+  REQUIRE(r.arcs.size() == 2);
+  CHECK(r.arcs[0].kind == ArcKind::kLowerBound);
+  CHECK(r.arcs[1].kind == ArcKind::kUpperBound);
+  CHECK(std::abs(r.arcs[0].t_end - 1.0) < 1e-8);
+  CHECK(std::abs(r.trajectory.event_times(1) - 2.0) < 1e-8);
+  CHECK(std::abs(r.objective - 2.0) < 1e-8);
+  WARN("solve() double integrator: errors t_s " << r.arcs[0].t_end - 1.0 << ", t_f "
+                                                << r.trajectory.event_times(1) - 2.0 << "; wall " << r.wall_time_s
+                                                << " s");
 }

@@ -123,3 +123,26 @@ TEST_CASE("multi-arc: minimum-fuel lunar landing, off-on with one switch", "[mul
                                            << r.direct.step.wall_time_s << " s, indirect "
                                            << r.indirect.step.wall_time_s << " s");
 }
+
+TEST_CASE("multi-arc: libopt::solve (kAuto, no guess) on the lunar landing takes the multi-arc path",
+          "[multi_arc][bang][lunar][solve]") {
+  const auto [ts, tf] = closed_form();
+  const SolveResult r = solve(lander());
+  INFO(r.message << "\n" << r.full_report());
+  REQUIRE(r.verified);
+  CHECK(r.method == "multi-arc collocation");
+  CHECK_THAT(r.message, Catch::Contains("lower [0, 7.68") && Catch::Contains("upper [7.68"));
+  REQUIRE(r.arcs.size() == 2);
+  CHECK(std::abs(r.arcs[0].t_end - ts) < 1e-8);
+  CHECK(std::abs(r.trajectory.event_times(1) - tf) < 1e-8);
+  CHECK(r.verification.find("switching_sign"));
+  // The merged trajectory: off, then full thrust, in the one stated phase.
+  REQUIRE(r.trajectory.phases.size() == 1);
+  CHECK(r.trajectory.phases[0].u(0, 0) == 0.0);
+  CHECK(r.trajectory.phases[0].u(0, r.trajectory.phases[0].u.cols() - 1) == kTmax);
+  bool has_step = false;
+  for (const SolveStep& s : r.steps) has_step = has_step || s.method == "collocation (multi-arc)";
+  CHECK(has_step);
+  WARN("solve() lunar landing: errors t_s " << r.arcs[0].t_end - ts << ", t_f " << r.trajectory.event_times(1) - tf
+                                            << "; wall " << r.wall_time_s << " s");
+}
