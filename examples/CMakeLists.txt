@@ -15,7 +15,7 @@ function(libopt_add_driver name)
   endif()
 endfunction()
 
-foreach(driver lqr_design stage_mass orbit_raising vls_ascent vls_sweep)
+foreach(driver lqr_design stage_mass orbit_raising vls_ascent vls_sweep sounding_rocket)
   if(EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/${driver}/CMakeLists.txt")
     add_subdirectory(${driver})
   endif()
