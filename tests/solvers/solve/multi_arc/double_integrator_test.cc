@@ -39,10 +39,13 @@ Guess rough_guess(const OcpProblem& ocp) {
   p.tau = Eigen::VectorXd::LinSpaced(11, 0.0, 1.0);
   p.x.resize(2, 11);
   p.lambda.resize(2, 11);
+  // Element by element: GCC 12 warns (-Wstringop-overread, a false
+  // positive in Eigen's SSE store) on a fixed-size Vector2d assigned to a column.
   for (int j = 0; j < 11; ++j) {
-    p.x.col(j) = Eigen::Vector2d(1.0 - p.tau(j), 0.0);
-    p.lambda.col(j) = Eigen::Vector2d(0.5, 0.5);
+    p.x(0, j) = 1.0 - p.tau(j);
+    p.x(1, j) = 0.0;
   }
+  p.lambda.setConstant(0.5);
   g.phases.push_back(p);
   (void)ocp;
   return g;
