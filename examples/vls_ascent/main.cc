@@ -106,7 +106,8 @@ int main(int argc, char** argv) {
         result.status == libopt::Status::kConverged)
       return driver::kExitFailed;
     if (result.status == libopt::Status::kConverged) return driver::kExitSolved;
-    if (result.status == libopt::Status::kUnreachable) return driver::kExitNoSolution;
+    if (result.status == libopt::Status::kUnreachable || result.status == libopt::Status::kInfeasible)
+      return driver::kExitNoSolution;
     return driver::kExitFailed;
   });
 }

@@ -79,7 +79,114 @@ class RelaxedEvent final : public EventModel {
   Eigen::VectorXd weights_;
 };
 
+// Pads the parameter columns of a derivative matrix with one more column
+// (the appended parameter s), zero unless given.
+Eigen::MatrixXd with_column(const Eigen::MatrixXd& a, double value) {
+  Eigen::MatrixXd out(a.rows(), a.cols() + 1);
+  out.leftCols(a.cols()) = a;
+  out.col(a.cols()).setConstant(value);
+  return out;
+}
+
+Eigen::MatrixXd with_zero_row_column(const Eigen::MatrixXd& h) {
+  Eigen::MatrixXd out = Eigen::MatrixXd::Zero(h.rows() + 1, h.cols() + 1);
+  out.topLeftCorner(h.rows(), h.cols()) = h;
+  return out;
+}
+
+// A phase whose path constraints are g − s (s the last parameter). The
+// relaxation is linear in s: the Hessian only grows by a zero row and column.
+class RelaxedPathPhase final : public PhaseModel {
+ public:
+  explicit RelaxedPathPhase(std::shared_ptr<const PhaseModel> inner) : inner_(std::move(inner)) {}
+  int num_states() const override { return inner_->num_states(); }
+  int num_controls() const override { return inner_->num_controls(); }
+  int num_path_constraints() const override { return inner_->num_path_constraints(); }
+  bool has_running_cost() const override { return inner_->has_running_cost(); }
+  void evaluate(double t, const Eigen::Ref<const Eigen::VectorXd>& x,
+                const Eigen::Ref<const Eigen::VectorXd>& u,
+                const Eigen::Ref<const Eigen::VectorXd>& p, DerivativeOrder order,
+                PhaseVariables vars, const PhaseWeights* weights,
+                PhaseEvaluation* out) const override {
+    const Eigen::Index np = p.size() - 1;
+    inner_->evaluate(t, x, u, p.head(np), order, vars, weights, out);
+    const double s = p(np);
+    out->g.array() -= s;
+    if (order != DerivativeOrder::kValue && vars == PhaseVariables::kAll) {
+      out->df = with_column(out->df, 0.0);
+      out->dL = with_column(out->dL, 0.0);
+      out->dg = with_column(out->dg, -1.0);
+      if (order == DerivativeOrder::kSecond) out->hessian = with_zero_row_column(out->hessian);
+    }
+    out->finite = out->finite && std::isfinite(s);
+  }
+  bool control_guess(double t, const Eigen::VectorXd& x, const Eigen::VectorXd& lambda,
+                     const Eigen::VectorXd& p, Eigen::VectorXd& u) const override {
+    return inner_->control_guess(t, x, lambda, p.head(p.size() - 1), u);
+  }
+
+ private:
+  std::shared_ptr<const PhaseModel> inner_;
+};
+
+// An event that sees one more parameter s; with `weight` > 0 its cost gains
+// weight · s (the final event of the relaxed problem).
+class ExtraParameterEvent final : public EventModel {
+ public:
+  ExtraParameterEvent(std::shared_ptr<const EventModel> inner, double weight)
+      : inner_(std::move(inner)), weight_(weight) {}
+  int num_constraints() const override { return inner_->num_constraints(); }
+  bool has_cost() const override { return weight_ > 0 || inner_->has_cost(); }
+  void evaluate(double t, const Eigen::Ref<const Eigen::VectorXd>& x_minus,
+                const Eigen::Ref<const Eigen::VectorXd>& x_plus,
+                const Eigen::Ref<const Eigen::VectorXd>& p, DerivativeOrder order,
+                double cost_weight, const Eigen::VectorXd* nu,
+                EventEvaluation* out) const override {
+    const Eigen::Index np = p.size() - 1;
+    inner_->evaluate(t, x_minus, x_plus, p.head(np), order, cost_weight, nu, out);
+    out->phi += weight_ * p(np);
+    if (order != DerivativeOrder::kValue) {
+      out->dpsi = with_column(out->dpsi, 0.0);
+      out->dphi = with_column(out->dphi, weight_);
+      if (order == DerivativeOrder::kSecond) out->hessian = with_zero_row_column(out->hessian);
+    }
+    out->finite = out->finite && std::isfinite(out->phi);
+  }
+
+ private:
+  std::shared_ptr<const EventModel> inner_;
+  double weight_;
+};
+
 }  // namespace
+
+OcpProblem relax_path_constraints(const OcpProblem& problem, double objective_weight, int* parameter) {
+  const std::string why = problem.validate();
+  if (!why.empty()) throw std::invalid_argument("relax_path_constraints: invalid problem: " + why);
+  if (!(objective_weight > 0.0) || !std::isfinite(objective_weight))
+    throw std::invalid_argument("relax_path_constraints: the objective weight must be positive "
+                                "and finite (got " + std::to_string(objective_weight) + ")");
+  int total = 0;
+  for (int k = 0; k < problem.num_phases(); ++k) total += problem.phase(k).num_path_constraints();
+  if (total == 0)
+    throw std::invalid_argument("relax_path_constraints: the problem has no path constraint to relax");
+  OcpProblem out;
+  for (int k = 0; k < problem.num_phases(); ++k)
+    out.add_phase(std::make_shared<RelaxedPathPhase>(problem.phase_model(k)), problem.phase_options(k));
+  // J'/cost_scale' = w J/cost_scale + s with cost_scale' = cost_scale / w:
+  // J' = J + cost_scale' s, added at the final event.
+  const double cost_scale = problem.cost_scale() / objective_weight;
+  const int last = problem.num_events() - 1;
+  for (int e = 0; e <= last; ++e)
+    out.set_event(e, std::make_shared<ExtraParameterEvent>(problem.event_model(e), e == last ? cost_scale : 0.0),
+                  problem.event_time(e), problem.event_options(e));
+  for (int i = 0; i < problem.num_parameters(); ++i) out.add_parameter(problem.parameter(i));
+  const int s = out.add_parameter(ParameterSpec::free("path_violation", 0.0, 0.0, INFINITY, 1.0));
+  if (parameter) *parameter = s;
+  out.set_time_scale(problem.time_scale());
+  out.set_cost_scale(cost_scale);
+  return out;
+}
 
 OcpProblem relax_event_constraints(const OcpProblem& problem, int event, std::vector<int> relaxed,
                                    double objective_weight) {

@@ -46,14 +46,6 @@ libopt::SolveOptions solve_options(const SolveOptions& o) {
   s.shooting.threads = o.threads;
   s.direct.nodes = 21;
   s.direct.max_iterations = o.direct_max_iterations;
-  if (o.problem.max_dynamic_pressure_pa > 0) {
-    // With a dynamic-pressure cap the optimum has a state-constrained arc
-    // whose corners the error estimate resolves only slowly: refinement
-    // would run on to the node limit for minutes. Solve on a fixed, finer
-    // mesh instead; the re-simulation of the control judges the accuracy.
-    s.direct.nodes = 41;
-    s.direct.mesh_refinement = false;
-  }
   s.progress = [&o](const SolveProgress& p) {
     say(o, p.step + ": " + p.message);
     return true;
@@ -267,6 +259,60 @@ void flow_boundary(const Configuration& config, const SolveOptions& o, Reachabil
 
 AscentResult solve_strategy(const Configuration& config, const SolveOptions& o);
 
+// Weight of m_f beside the peak violation in the minimum-violation solve:
+// small, so that it only picks the best control of the smallest peak.
+constexpr double kPeakObjectiveWeight = 1e-4;
+
+// The smallest peak dynamic pressure the vehicle can fly to the target
+// orbit (libopt::relax_path_constraints), on the first mesh of the direct
+// path (no refinement: the evidence is the peak, found in seconds).
+void minimum_peak_dynamic_pressure(const Configuration& c, const SolveOptions& o, AscentResult* out) {
+  CapFeasibility& f = out->cap;
+  f.checked = true;
+  f.cap_pa = o.problem.max_dynamic_pressure_pa;
+  const OcpProblem capped = vls::make_problem(c, o.problem);
+  int s_index = -1;
+  const OcpProblem relaxed = relax_path_constraints(capped, kPeakObjectiveWeight, &s_index);
+  libopt::SolveOptions s = solve_options(o);
+  s.method = SolveMethod::kDirect;
+  s.direct.mesh_refinement = false;
+  const Guess guess = vls::cold_start_guess(c, relaxed, o.guess_nodes);
+  say(o, "dynamic-pressure cap not met; minimum-violation solve for the smallest achievable peak");
+  const libopt::SolveResult r = libopt::solve(relaxed, s, &guess);
+  count(r, out);
+  const SolveStep step = r.steps.empty() ? SolveStep{} : r.steps.front();
+  f.status = r.trajectory.phases.empty() ? r.status : step.status;
+  f.message = r.trajectory.phases.empty() ? r.message : step.message;
+  if (f.status != Status::kConverged) return;
+  const double sv = r.trajectory.parameters(s_index);
+  f.min_peak_pa = f.cap_pa * (1.0 + sv);
+  f.min_peak_dense_pa = max_dynamic_pressure(c, r.trajectory);
+  for (const PhaseTrajectory& dense : r.verification.resimulated)
+    for (Eigen::Index j = 0; j < dense.x.cols(); ++j)
+      f.min_peak_dense_pa = std::max(f.min_peak_dense_pa, dynamic_pressure(c, dense.x.col(j)));
+  const auto& last = r.trajectory.phases.back().x;
+  f.final_time_s = r.trajectory.event_times(r.trajectory.event_times.size() - 1);
+  f.final_mass_kg = last(4, last.cols() - 1);
+  // Infeasible beyond what verify's re-simulation allows a path constraint.
+  f.infeasible = sv > s.verify.resimulated_path_constraint;
+  f.evidence = fmt("the smallest peak dynamic pressure on any ascent to the target orbit is %.0f Pa "
+                   "(minimum-violation solve: q/q_max - 1 <= s at every point, s >= 0 minimised, direct "
+                   "transcription; %.0f Pa on its dense re-simulation), ",
+                   f.min_peak_pa, f.min_peak_dense_pa) +
+               fmt("against a cap of %.6g Pa; that ascent reaches the orbit at t = %.1f s", f.cap_pa,
+                   f.final_time_s) +
+               fmt(" with m = %.1f kg.", f.final_mass_kg);
+}
+
+// The direct solve of a capped problem ended without a solution (Ipopt
+// infeasible, or its iteration budget spent).
+bool cap_not_met(const SolveOptions& o, const libopt::SolveResult& r) {
+  if (!(o.problem.max_dynamic_pressure_pa > 0) || r.steps.empty()) return false;
+  const SolveStep& first = r.steps.front();
+  return first.method == "direct" && first.status != Status::kConverged && first.status != Status::kMeshLimit &&
+         first.status != Status::kInvalidInput && first.status != Status::kUserAbort;
+}
+
 // The requested method's solve of `c`, as an AscentResult.
 AscentResult solve_as_requested(const Configuration& c, const SolveOptions& o, AscentResult result) {
   const OcpProblem problem = vls::make_problem(c, o.problem);
@@ -275,6 +321,24 @@ AscentResult solve_as_requested(const Configuration& c, const SolveOptions& o, A
   const libopt::SolveResult r = libopt::solve(problem, s, &guess);
   count(r, &result);
   result.strategy = strategy_of(r);
+  if (cap_not_met(o, r)) {
+    minimum_peak_dynamic_pressure(c, o, &result);
+    result.strategy += ", then the minimum-violation solve";
+    if (result.cap.infeasible) {
+      result.status = Status::kInfeasible;
+      result.message = "dynamic-pressure cap infeasible: " + result.cap.evidence;
+      result.trajectory = {};
+      return result;
+    }
+    const std::string note = result.cap.status == Status::kConverged
+                                 ? fmt(" (the minimum-violation solve finds a peak of %.0f Pa within the cap)",
+                                       result.cap.min_peak_pa)
+                                 : " (the minimum-violation solve ended " + to_string(result.cap.status) + ": " +
+                                       result.cap.message + ")";
+    result.status = r.status;
+    result.message = "direct: " + r.steps.front().message + note;
+    return result;
+  }
   if (r.trajectory.phases.empty()) {
     result.status = r.status;
     result.message = r.message;

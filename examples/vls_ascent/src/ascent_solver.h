@@ -10,7 +10,11 @@
 //     its handoff to collocation;
 //  3. the VLS checks beside libopt::verify's: last-stage propellant, peak
 //     dynamic pressure (nodes and dense re-simulation);
-//  4. when the optimum burns more last-stage propellant than the vehicle
+//  4. a dynamic-pressure cap the direct solve cannot meet (Ipopt ends
+//     infeasible or within its iteration budget): a minimum-violation
+//     solve gives the smallest peak q the vehicle can fly; above the cap
+//     the status is kInfeasible (exit 3) with that evidence;
+//  5. when the optimum burns more last-stage propellant than the vehicle
 //     has (or there is none), the target is unreachable: the evidence is
 //     the Δv budget, the propellant the minimum-propellant trajectory needs
 //     (continuation in the last stage's mass flow), and the closest
@@ -76,6 +80,21 @@ struct Reachability {
   double miss_r_m = 0.0, miss_u_mps = 0.0, miss_v_mps = 0.0;
 };
 
+// A dynamic-pressure cap the vehicle cannot fly: the minimum-violation
+// solve (libopt::relax_path_constraints: q/q_max − 1 ≤ s for a free s ≥ 0,
+// s minimised; direct transcription) gives the smallest peak it can fly.
+struct CapFeasibility {
+  bool checked = false;      // the minimum-violation solve ran
+  bool infeasible = false;   // its smallest peak exceeds the cap
+  double cap_pa = 0.0;
+  double min_peak_pa = 0.0;        // q_max (1 + s) at the minimum-violation optimum
+  double min_peak_dense_pa = 0.0;  // its peak on the dense re-simulation of the control
+  double final_time_s = 0.0, final_mass_kg = 0.0;  // of that trajectory
+  libopt::Status status = libopt::Status::kSolverFailure;  // of the minimum-violation solve
+  std::string message;
+  std::string evidence;      // one paragraph
+};
+
 // Problem-function evaluations over every solve of one solve_ascent call,
 // as the back-ends count them: rhs = pointwise MPBVP right-hand sides
 // (collocation, shooting) or whole NLP constraint evaluations (direct);
@@ -95,6 +114,7 @@ struct AscentResult {
   libopt::OcpTrajectory trajectory;
   Verification verification;
   Reachability reachability;
+  CapFeasibility cap;                   // status kInfeasible: the evidence
   int iterations = 0;                   // Newton iterations, all stages
   int continuation_steps = 0;           // homotopy and mass-flow steps
   Evaluations evaluations;

@@ -55,6 +55,23 @@ nlohmann::json summary_json(const std::string& config_name, const std::string& m
                         {"closest_reachable_state", closest}};
     return s;
   }
+  if (r.cap.checked) {
+    const CapFeasibility& f = r.cap;
+    json cap = {{"evidence", f.evidence},
+                {"cap_pa", f.cap_pa},
+                {"method", "minimum-violation solve: q/q_max - 1 <= s at every point, s >= 0 minimised "
+                           "(libopt::relax_path_constraints), direct transcription (Ipopt)"},
+                {"status", to_string(f.status)}};
+    if (f.status == Status::kConverged) {
+      cap.update({{"min_peak_dynamic_pressure_pa", f.min_peak_pa},
+                  {"min_peak_dynamic_pressure_resimulated_pa", f.min_peak_dense_pa},
+                  {"t_s", f.final_time_s},
+                  {"m_kg", f.final_mass_kg}});
+    } else {
+      cap["message"] = f.message;
+    }
+    s[f.infeasible ? "infeasible" : "cap_check"] = cap;
+  }
   if (r.trajectory.phases.empty()) return s;
   const Verification& v = r.verification;
   const vls::PhaseLayout layout = vls::phase_layout(r.config);

@@ -30,4 +30,22 @@ OcpProblem relax_event_constraints(const OcpProblem& problem, int event,
                                    std::vector<int> relaxed = {},
                                    double objective_weight = 1e-4);
 
+// The minimum-peak-violation form of the path constraints: one new free
+// static parameter s ≥ 0 ("path_violation", appended after the problem's
+// parameters) relaxes every path constraint of every phase to g_c ≤ s, and
+// enters the cost as
+//
+//   J' / cost_scale' = w · J / cost_scale + s.
+//
+// A back-end that enforces path constraints (direct transcription) then
+// returns the smallest peak max g the dynamics, bounds and event
+// constraints allow (s = 0 when the constraints can be met; a linear
+// penalty is exact, so w only picks among the controls of that peak) —
+// the evidence that a path constraint cannot be met, and by how much.
+// *parameter (when not null) receives the index of s. Throws
+// std::invalid_argument when the problem is invalid, has no path
+// constraint, or w is not positive and finite.
+OcpProblem relax_path_constraints(const OcpProblem& problem, double objective_weight = 1e-4,
+                                  int* parameter = nullptr);
+
 }  // namespace libopt

@@ -39,6 +39,10 @@ bool DirectOptions::validate(std::string* why) const {
     return fail("mesh_tolerance must be positive");
   if (max_refinements < 0) return fail("max_refinements must be non-negative");
   if (max_nodes < 2) return fail("max_nodes must be at least 2");
+  if (!(std::isfinite(corner_resolution) && corner_resolution > 0 && corner_resolution <= 1))
+    return fail("corner_resolution must be in (0, 1]");
+  if (!(std::isfinite(active_tolerance) && active_tolerance >= 0))
+    return fail("active_tolerance must be non-negative");
   if (print_level < 0 || print_level > 12) return fail("print_level must be in 0..12");
   return true;
 }
@@ -67,6 +71,9 @@ std::string DirectSummary::full_report() const {
     << constraints << " constraints)\n"
     << "  error estimate:       " << error_estimate << (mesh_converged ? " (met)" : " (not met)")
     << "\n"
+    << "  path junctions:       " << junction_intervals << " intervals, corner error estimate "
+    << corner_error_estimate << "; " << node_only_path_constraints
+    << " state constraints at the nodes only\n"
     << "  Hessian:              " << (hessian_fallback ? "limited-memory (" + hessian_fallback_reason + ")" : std::string("as requested")) << "\n"
     << "  wall time:            " << wall_time_s << " s\n";
   return s.str();
@@ -74,28 +81,68 @@ std::string DirectSummary::full_report() const {
 
 namespace {
 
-// Splits the intervals whose error exceeds the target.
-std::vector<Eigen::VectorXd> refine(const Transcription& nlp,
-                                    const std::vector<Eigen::VectorXd>& error, double target) {
+// Splits the intervals whose error exceeds the target, and the junction
+// intervals (`corner`) longer than `resolution`.
+std::vector<Eigen::VectorXd> refine(const Transcription& nlp, const std::vector<Eigen::VectorXd>& error,
+                                    double target, const std::vector<std::vector<bool>>& corner,
+                                    double resolution) {
   std::vector<Eigen::VectorXd> mesh(nlp.num_phases());
   for (int k = 0; k < nlp.num_phases(); ++k) {
     const Eigen::VectorXd& tn = nlp.node_tau(k);
     std::vector<double> out{tn(0)};
     for (Eigen::Index j = 0; j + 1 < tn.size(); ++j) {
       int pieces = 1;
+      const double dtau = tn(j + 1) - tn(j);
       if (error[k](j) > target) {
         // The estimate falls like Δτ⁴ (or faster) with the interval size.
         const double ratio = error[k](j) / target;
         pieces = std::isfinite(ratio) ? static_cast<int>(std::ceil(std::pow(ratio, 0.25))) : 4;
         pieces = std::min(std::max(pieces, 2), 4);
       }
-      for (int p = 1; p <= pieces; ++p)
-        out.push_back(tn(j) + (tn(j + 1) - tn(j)) * p / pieces);
+      if (!corner.empty() && corner[k][j] && dtau > resolution) {
+        // A corner's estimate falls slowly: halve towards the resolution,
+        // at most four pieces per refinement (bounded growth per mesh).
+        const int needed = static_cast<int>(std::ceil(dtau / resolution - 1e-9));
+        pieces = std::max(pieces, std::min(std::max(needed, 2), 4));
+      }
+      for (int p = 1; p <= pieces; ++p) out.push_back(tn(j) + dtau * p / pieces);
     }
     out.back() = 1.0;
     mesh[k] = Eigen::Map<Eigen::VectorXd>(out.data(), static_cast<Eigen::Index>(out.size()));
   }
   return mesh;
+}
+
+// Splits the error estimate into what the target judges and the resolved
+// junction intervals' part; counts the junction intervals and says whether
+// any is still longer than the resolution.
+struct CornerSplit {
+  std::vector<Eigen::VectorXd> judged;  // resolved junction intervals: 0
+  double judged_max = 0.0, corner_max = 0.0;
+  int junction_intervals = 0;
+  bool unresolved = false;
+};
+
+CornerSplit split_corners(const Transcription& nlp, const std::vector<Eigen::VectorXd>& error,
+                          const std::vector<std::vector<bool>>& corner, double resolution) {
+  CornerSplit out;
+  out.judged = error;
+  for (int k = 0; k < nlp.num_phases(); ++k) {
+    const Eigen::VectorXd& tn = nlp.node_tau(k);
+    for (Eigen::Index j = 0; j + 1 < tn.size(); ++j) {
+      if (!corner.empty() && corner[k][j]) {
+        ++out.junction_intervals;
+        if (tn(j + 1) - tn(j) > resolution) {
+          out.unresolved = true;
+        } else {
+          out.corner_max = std::max(out.corner_max, error[k](j));
+          out.judged[k](j) = 0.0;
+        }
+      }
+      out.judged_max = std::max(out.judged_max, out.judged[k](j));
+    }
+  }
+  return out;
 }
 
 int total_nodes(const std::vector<Eigen::VectorXd>& mesh) {
@@ -212,9 +259,17 @@ DirectResult solve_direct(const OcpProblem& problem, const std::vector<StateGues
   }
   std::unique_ptr<Transcription> nlp;
   Eigen::VectorXd x0;
+  direct_internal::PathMask node_only;
   try {
     nlp = std::make_unique<Transcription>(problem, mesh);
     x0 = nlp->initial_point(guess);
+    if (options.state_constraints_at_nodes) {
+      // Decided once, on the first guess, so that every mesh has the same NLP.
+      node_only = nlp->state_only_path_constraints(x0.data());
+      for (const auto& phase : node_only)
+        for (bool b : phase) sum.node_only_path_constraints += b;
+      if (sum.node_only_path_constraints > 0) nlp = std::make_unique<Transcription>(problem, mesh, node_only);
+    }
   } catch (const std::invalid_argument& e) {
     return finish(Status::kInvalidInput, e.what());
   }
@@ -263,8 +318,15 @@ DirectResult solve_direct(const OcpProblem& problem, const std::vector<StateGues
       return finish(run.status, run.message);
     }
     sum.constraint_violation = violation(*nlp, run.x);
-    const std::vector<Eigen::VectorXd> error = nlp->error_estimate(run.x.data(), &sum.error_estimate);
-    sum.mesh_converged = sum.error_estimate <= options.mesh_tolerance;
+    double raw_error = 0.0;
+    const std::vector<Eigen::VectorXd> error = nlp->error_estimate(run.x.data(), &raw_error);
+    std::vector<std::vector<bool>> corner;
+    if (options.corner_refinement) corner = nlp->junction_intervals(run.x.data(), options.active_tolerance);
+    const CornerSplit split = split_corners(*nlp, error, corner, options.corner_resolution);
+    sum.error_estimate = split.judged_max;
+    sum.corner_error_estimate = split.corner_max;
+    sum.junction_intervals = split.junction_intervals;
+    sum.mesh_converged = sum.error_estimate <= options.mesh_tolerance && !split.unresolved;
     fill_result(problem, *nlp, run, &result);
     if (run.status != Status::kConverged) return finish(run.status, run.message);
     if (!options.mesh_refinement || sum.mesh_converged) {
@@ -272,17 +334,20 @@ DirectResult solve_direct(const OcpProblem& problem, const std::vector<StateGues
                     run.message + (options.mesh_refinement ? "; mesh error estimate met" : ""));
     }
     if (sum.refinements >= options.max_refinements) {
-      return finish(Status::kMeshLimit, "mesh error estimate " + std::to_string(sum.error_estimate) +
-                                            " above the target after " +
-                                            std::to_string(sum.refinements) + " refinements");
+      return finish(Status::kMeshLimit,
+                    (sum.error_estimate > options.mesh_tolerance
+                         ? "mesh error estimate " + std::to_string(sum.error_estimate) + " above the target"
+                         : std::string("path-constraint junctions not resolved to the corner resolution")) +
+                        " after " + std::to_string(sum.refinements) + " refinements (max_refinements)");
     }
-    std::vector<Eigen::VectorXd> next = refine(*nlp, error, options.mesh_tolerance);
+    std::vector<Eigen::VectorXd> next =
+        refine(*nlp, split.judged, options.mesh_tolerance, corner, options.corner_resolution);
     if (total_nodes(next) > options.max_nodes) {
       return finish(Status::kMeshLimit, "refinement needs " + std::to_string(total_nodes(next)) +
                                             " nodes, more than max_nodes = " +
                                             std::to_string(options.max_nodes));
     }
-    auto finer = std::make_unique<Transcription>(problem, next);
+    auto finer = std::make_unique<Transcription>(problem, next, node_only);
     x0 = finer->interpolate_from(*nlp, run.x);
     warm = std::make_unique<direct_internal::WarmStart>(
         finer->interpolate_multipliers(*nlp, {run.lambda, run.z_lower, run.z_upper}));

@@ -38,11 +38,14 @@ double unwrap_near(double angle, double reference) {
   return angle - kTwoPi * std::round((angle - reference) / kTwoPi);
 }
 
-Transcription::Transcription(const OcpProblem& problem, std::vector<Eigen::VectorXd> node_tau)
-    : problem_(&problem) {
+Transcription::Transcription(const OcpProblem& problem, std::vector<Eigen::VectorXd> node_tau,
+                             PathMask node_only)
+    : problem_(&problem), node_only_(std::move(node_only)) {
   const int N = problem.num_phases();
   if (static_cast<int>(node_tau.size()) != N)
     throw std::invalid_argument("transcription: one mesh per phase expected");
+  if (!node_only_.empty() && static_cast<int>(node_only_.size()) != N)
+    throw std::invalid_argument("transcription: one node-only mask per phase expected");
   const double T = problem.time_scale();
   // Variables: per phase the points' z = (x̃, u), then the free event times.
   int nv = 0;
@@ -287,8 +290,64 @@ void Transcription::bounds(double* x_l, double* x_u, double* g_l, double* g_u) c
   for (int k = 0; k < num_phases(); ++k) {
     const Phase& ph = phases_[k];
     for (int r = 0; r < num_points(k) * ph.ng; ++r) g_l[ph.path_row + r] = -2e19;
+    // Node-only constraints: the midpoint rows stay in the layout (the
+    // multipliers keep their meaning on every mesh) but bind nothing.
+    for (int i = 1; i < num_points(k); i += 2)
+      for (int c = 0; c < ph.ng; ++c)
+        if (node_only(k, c)) g_u[path_row(k, i) + c] = 2e19;
     if (ph.order_row >= 0) g_u[ph.order_row] = 2e19;
   }
+}
+
+bool Transcription::node_only(int k, int c) const {
+  return !node_only_.empty() && c < static_cast<int>(node_only_[k].size()) && node_only_[k][c];
+}
+
+PathMask Transcription::state_only_path_constraints(const double* x) const {
+  Workspace ws;
+  PathMask out(num_phases());
+  const bool finite = evaluate_first(x, &ws);
+  for (int k = 0; k < num_phases(); ++k) {
+    const Phase& ph = phases_[k];
+    out[k].assign(ph.ng, finite && ph.m > 0);
+    if (!finite) continue;
+    for (int i = 0; i < num_points(k); ++i)
+      for (int c = 0; c < ph.ng; ++c)
+        if (ws.points[k][i].dg.block(c, ph.n, 1, ph.m).cwiseAbs().maxCoeff() != 0.0) out[k][c] = false;
+  }
+  return out;
+}
+
+std::vector<std::vector<bool>> Transcription::junction_intervals(const double* x,
+                                                                 double active_tolerance) const {
+  Workspace ws;
+  std::vector<std::vector<bool>> out(num_phases());
+  const bool finite = evaluate_first(x, &ws);
+  for (int k = 0; k < num_phases(); ++k) {
+    const Phase& ph = phases_[k];
+    const int M = num_nodes(k);
+    out[k].assign(M - 1, false);
+    if (!finite || ph.ng == 0) continue;
+    std::vector<bool> junction(M - 1, false);
+    for (int c = 0; c < ph.ng; ++c) {
+      // Activity at a node; a midpoint where it is enforced counts with the
+      // interval's nodes (an arc may start or end inside an interval).
+      auto active = [&](int i) { return ws.points[k][i].g(c) >= -active_tolerance; };
+      for (int j = 0; j + 1 < M; ++j) {
+        bool any = active(2 * j) || active(2 * j + 2), all = active(2 * j) && active(2 * j + 2);
+        if (!node_only(k, c)) {
+          any = any || active(2 * j + 1);
+          all = all && active(2 * j + 1);
+        }
+        if (any && !all) junction[j] = true;
+      }
+    }
+    for (int j = 0; j + 1 < M; ++j)
+      if (junction[j])
+        for (int d = -1; d <= 1; ++d)
+          if (j + d >= 0 && j + d + 1 < M) out[k][j + d] = true;
+  }
+  return out;
 }
 
 bool Transcription::evaluate_first(const double* x, Workspace* ws) const {

@@ -52,10 +52,16 @@ struct WarmStart {
 // `angle` shifted by a multiple of 2π to lie within π of `reference`.
 double unwrap_near(double angle, double reference);
 
+// Per phase and path constraint: true where the constraint is enforced at
+// the mesh nodes only (its interval-midpoint rows get no bounds).
+using PathMask = std::vector<std::vector<bool>>;
+
 class Transcription {
  public:
   // `node_tau[k]`: increasing mesh nodes of phase k, from 0 to 1.
-  Transcription(const OcpProblem& problem, std::vector<Eigen::VectorXd> node_tau);
+  // `node_only` (empty: none): path constraints enforced at the nodes only.
+  Transcription(const OcpProblem& problem, std::vector<Eigen::VectorXd> node_tau,
+                PathMask node_only = {});
 
   int num_phases() const { return static_cast<int>(phases_.size()); }
   int num_variables() const { return nvar_; }
@@ -119,6 +125,17 @@ class Transcription {
   WarmStart interpolate_multipliers(const Transcription& other, const WarmStart& from) const;
   // Error estimate per interval of phase k (see direct.h); max over all in *max.
   std::vector<Eigen::VectorXd> error_estimate(const double* x, double* max) const;
+  bool node_only(int k, int c) const;
+  const PathMask& node_only_mask() const { return node_only_; }
+  // The path constraints that depend on no control at any point of x (their
+  // control derivatives are all exactly zero): pure state constraints.
+  PathMask state_only_path_constraints(const double* x) const;
+  // Per phase, the intervals next to a junction of a path-constraint arc:
+  // some constraint is active (g ≥ −active_tolerance at an enforced point)
+  // at one end of an interval and not at the other; the intervals either
+  // side of such an interval are flagged too, since a tangential entry can
+  // make the last node before the arc look active.
+  std::vector<std::vector<bool>> junction_intervals(const double* x, double active_tolerance) const;
   // Scaled costate estimates at every point of phase k, and ν̃ per event,
   // from the constraint multipliers.
   void costates(const double* x, const double* lambda, std::vector<Eigen::MatrixXd>* costate,
@@ -154,6 +171,7 @@ class Transcription {
   void normalize_groups(int k, double* u) const;
 
   const OcpProblem* problem_;
+  PathMask node_only_;
   std::vector<Phase> phases_;
   std::vector<ScaledEvent> events_;
   std::vector<int> time_var_, event_row_, jac_event_;

@@ -31,6 +31,21 @@
 // intervals above the target are split and the NLP is re-solved from the
 // interpolated solution.
 //
+// Path-constrained arcs (corner-aware refinement): where a path constraint
+// switches between active (g ≥ −active_tolerance) and inactive, the
+// control has a corner that no polynomial piece resolves, and the error
+// estimate of the interval holding it falls only slowly with its length.
+// The intervals around each detected junction are split until they are no
+// longer than `corner_resolution` (a fraction of the phase); from then on
+// their estimate no longer drives refinement (it is reported apart as
+// corner_error_estimate). Pure state constraints (no control derivative
+// at any point of the first guess) are enforced at the mesh nodes only:
+// imposed at the midpoints too, they fix both controls of every interval
+// on a constrained arc and leave an undamped node/midpoint oscillation of
+// the control ("ringing"), which an open-loop re-simulation cannot fly.
+// Refinement stops after max_refinements or before exceeding max_nodes
+// (kMeshLimit, with the solution of the last mesh).
+//
 // Ipopt's output goes through a journal to `log` only (never to stdout).
 
 #include <map>
@@ -63,6 +78,10 @@ struct DirectOptions {
   double mesh_tolerance = 1e-6;   // target of the error estimate (scaled states)
   int max_refinements = 10;
   int max_nodes = 5000;           // all phases together
+  bool corner_refinement = true;  // bracket path-constraint junctions (see above)
+  double corner_resolution = 1e-3;  // junction intervals down to this τ length
+  double active_tolerance = 1e-6;   // g ≥ −this: the constraint is active
+  bool state_constraints_at_nodes = true;  // pure state path constraints: nodes only
   int print_level = 0;            // Ipopt print_level (0..12), sent to `log`
   LogCallback log;
   // Ipopt options by name (https://coin-or.github.io/Ipopt/OPTIONS.html),
@@ -94,8 +113,11 @@ struct DirectSummary {
   int refinements = 0;
   int mesh_nodes = 0;              // final, all phases (nodes, not midpoints)
   int variables = 0, constraints = 0;  // of the final NLP
-  double error_estimate = 0.0;     // max over intervals, final mesh
-  bool mesh_converged = false;     // error_estimate ≤ mesh_tolerance
+  double error_estimate = 0.0;     // max over intervals, final mesh (resolved corners apart)
+  bool mesh_converged = false;     // error_estimate ≤ mesh_tolerance, junctions resolved
+  int junction_intervals = 0;      // final mesh: intervals bracketing a path-constraint junction
+  double corner_error_estimate = 0.0;  // max over those once resolved (not held to the target)
+  int node_only_path_constraints = 0;  // pure state constraints enforced at the nodes only
   bool hessian_fallback = false;   // the exact-Hessian solve failed: quasi-Newton used
   std::string hessian_fallback_reason;
   double wall_time_s = 0.0;
