@@ -1,5 +1,6 @@
 #include "libopt/relaxation.h"
 
+#include <algorithm>
 #include <cmath>
 #include <memory>
 #include <stdexcept>
@@ -160,7 +161,8 @@ class ExtraParameterEvent final : public EventModel {
 
 }  // namespace
 
-OcpProblem relax_path_constraints(const OcpProblem& problem, double objective_weight, int* parameter) {
+OcpProblem relax_path_constraints(const OcpProblem& problem, double objective_weight, int* parameter,
+                                  double lower) {
   const std::string why = problem.validate();
   if (!why.empty()) throw std::invalid_argument("relax_path_constraints: invalid problem: " + why);
   if (!(objective_weight > 0.0) || !std::isfinite(objective_weight))
@@ -181,7 +183,9 @@ OcpProblem relax_path_constraints(const OcpProblem& problem, double objective_we
     out.set_event(e, std::make_shared<ExtraParameterEvent>(problem.event_model(e), e == last ? cost_scale : 0.0),
                   problem.event_time(e), problem.event_options(e));
   for (int i = 0; i < problem.num_parameters(); ++i) out.add_parameter(problem.parameter(i));
-  const int s = out.add_parameter(ParameterSpec::free("path_violation", 0.0, 0.0, INFINITY, 1.0));
+  if (!std::isfinite(lower))
+    throw std::invalid_argument("relax_path_constraints: the lower bound of s must be finite");
+  const int s = out.add_parameter(ParameterSpec::free("path_violation", std::max(lower, 0.0), lower, INFINITY, 1.0));
   if (parameter) *parameter = s;
   out.set_time_scale(problem.time_scale());
   out.set_cost_scale(cost_scale);

@@ -1,5 +1,6 @@
 #include "ascent_solver.h"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -34,6 +35,9 @@ constexpr double kExploreTolerance = 1e-5;
 
 }  // namespace
 
+// Ipopt iterations of a capped solve (the 45 kPa optimum needs far fewer).
+constexpr int kCappedIterations = 1000;
+
 // The driver's settings as options of the one-call solve.
 libopt::SolveOptions solve_options(const SolveOptions& o) {
   libopt::SolveOptions s;
@@ -46,6 +50,18 @@ libopt::SolveOptions solve_options(const SolveOptions& o) {
   s.shooting.threads = o.threads;
   s.direct.nodes = 21;
   s.direct.max_iterations = o.direct_max_iterations;
+  if (o.problem.max_dynamic_pressure_pa > 0) {
+    // With a dynamic-pressure cap the direct optimum's control rings on
+    // the constrained arc (node/midpoint oscillation, docs/vls-ascent.md),
+    // and refinement cannot settle it: solve on a fixed, finer mesh; the
+    // re-simulation of the control judges the accuracy. An infeasible cap
+    // ends at Ipopt's infeasibility exit (no quasi-Newton retry) within a
+    // bounded budget; the minimum-violation solve is the evidence.
+    s.direct.nodes = 41;
+    s.direct.mesh_refinement = false;
+    s.direct.retry_infeasible = false;
+    s.direct.max_iterations = std::min(o.direct_max_iterations, kCappedIterations);
+  }
   s.progress = [&o](const SolveProgress& p) {
     say(o, p.step + ": " + p.message);
     return true;
@@ -262,6 +278,7 @@ AscentResult solve_strategy(const Configuration& config, const SolveOptions& o);
 // Weight of m_f beside the peak violation in the minimum-violation solve:
 // small, so that it only picks the best control of the smallest peak.
 constexpr double kPeakObjectiveWeight = 1e-4;
+constexpr double kPeakReferencePa = 1e4;
 
 // The smallest peak dynamic pressure the vehicle can fly to the target
 // orbit (libopt::relax_path_constraints), on the first mesh of the direct
@@ -270,9 +287,13 @@ void minimum_peak_dynamic_pressure(const Configuration& c, const SolveOptions& o
   CapFeasibility& f = out->cap;
   f.checked = true;
   f.cap_pa = o.problem.max_dynamic_pressure_pa;
-  const OcpProblem capped = vls::make_problem(c, o.problem);
+  // Posed as q/q_ref − 1 ≤ s with s ≥ −1 (s the smallest peak, also below
+  // q_ref), q_ref no smaller than 10 kPa so that s stays O(1) for any cap.
+  vls::AscentOptions reference = o.problem;
+  reference.max_dynamic_pressure_pa = std::max(f.cap_pa, kPeakReferencePa);
+  const OcpProblem capped = vls::make_problem(c, reference);
   int s_index = -1;
-  const OcpProblem relaxed = relax_path_constraints(capped, kPeakObjectiveWeight, &s_index);
+  const OcpProblem relaxed = relax_path_constraints(capped, kPeakObjectiveWeight, &s_index, -1.0);
   libopt::SolveOptions s = solve_options(o);
   s.method = SolveMethod::kDirect;
   s.direct.mesh_refinement = false;
@@ -285,7 +306,7 @@ void minimum_peak_dynamic_pressure(const Configuration& c, const SolveOptions& o
   f.message = r.trajectory.phases.empty() ? r.message : step.message;
   if (f.status != Status::kConverged) return;
   const double sv = r.trajectory.parameters(s_index);
-  f.min_peak_pa = f.cap_pa * (1.0 + sv);
+  f.min_peak_pa = reference.max_dynamic_pressure_pa * (1.0 + sv);
   f.min_peak_dense_pa = max_dynamic_pressure(c, r.trajectory);
   for (const PhaseTrajectory& dense : r.verification.resimulated)
     for (Eigen::Index j = 0; j < dense.x.cols(); ++j)
@@ -294,7 +315,7 @@ void minimum_peak_dynamic_pressure(const Configuration& c, const SolveOptions& o
   f.final_time_s = r.trajectory.event_times(r.trajectory.event_times.size() - 1);
   f.final_mass_kg = last(4, last.cols() - 1);
   // Infeasible beyond what verify's re-simulation allows a path constraint.
-  f.infeasible = sv > s.verify.resimulated_path_constraint;
+  f.infeasible = f.min_peak_pa > f.cap_pa * (1.0 + s.verify.resimulated_path_constraint);
   f.evidence = fmt("the smallest peak dynamic pressure on any ascent to the target orbit is %.0f Pa "
                    "(minimum-violation solve: q/q_max - 1 <= s at every point, s >= 0 minimised, direct "
                    "transcription; %.0f Pa on its dense re-simulation), ",

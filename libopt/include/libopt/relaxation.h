@@ -45,7 +45,10 @@ OcpProblem relax_event_constraints(const OcpProblem& problem, int event,
 // *parameter (when not null) receives the index of s. Throws
 // std::invalid_argument when the problem is invalid, has no path
 // constraint, or w is not positive and finite.
+// `lower` is the bound s ≥ lower: 0 gives the violation; below 0 (e.g. −1
+// for g = q/q_ref − 1) s is the smallest achievable peak of g even where
+// the constraints can be met.
 OcpProblem relax_path_constraints(const OcpProblem& problem, double objective_weight = 1e-4,
-                                  int* parameter = nullptr);
+                                  int* parameter = nullptr, double lower = 0.0);
 
 }  // namespace libopt

@@ -288,7 +288,8 @@ DirectResult solve_direct(const OcpProblem& problem, const std::vector<StateGues
     count_evaluations(run, &sum);
     const bool hessian_nan = run.status == Status::kNanDetected && run.hessian_failed;
     // (Not after the iteration limit: that is the caller's budget.)
-    const bool failed = run.status == Status::kInfeasible || run.status == Status::kSolverFailure;
+    const bool failed = (run.status == Status::kInfeasible && options.retry_infeasible) ||
+                        run.status == Status::kSolverFailure;
     if (solve_options.exact_hessian && (hessian_nan || (failed && sum.refinements == 0))) {
       // Either the AD Hessian of a problem function is not finite where its
       // values and first derivatives are, or Newton with the exact Hessian

@@ -79,11 +79,13 @@ TEST_CASE("direct: corner-aware refinement resolves Bryson-Denham's constrained 
   const OcpProblem ocp = bryson_denham(l);
   DirectOptions o;
   o.nodes = 11;
+  SECTION("at every point (default)") {}
+  SECTION("at the nodes only") { o.state_constraints_at_nodes = true; }
   const DirectResult r = solve_direct(ocp, nullptr, o);
   INFO(r.summary.full_report());
   REQUIRE(r.status == Status::kConverged);
   CHECK(r.summary.mesh_converged);
-  CHECK(r.summary.node_only_path_constraints == 1);
+  CHECK(r.summary.node_only_path_constraints == (o.state_constraints_at_nodes ? 1 : 0));
   CHECK(r.summary.junction_intervals >= 2);  // both junctions bracketed
   CHECK(r.summary.objective == Approx(4.0 / (9.0 * l)).margin(1e-5));
   // No ringing on the arc: u = 0 there (the exact solution).
@@ -97,9 +99,12 @@ TEST_CASE("direct: corner-aware refinement resolves Bryson-Denham's constrained 
     for (double tj : {3 * l, 1 - 3 * l})
       if (tn(j) <= tj && tj <= tn(j + 1)) at_junction = std::min(at_junction, h);
   }
-  CHECK(at_junction <= o.corner_resolution);
+  // Within twice the resolution: the second-order arc is entered with
+  // x − l ∝ (t − 3l)³, so activity (g ≥ −1e-6) is detected a little ahead
+  // of the exact junction, and the bracketing interval can be its neighbour.
+  CHECK(at_junction <= 2 * o.corner_resolution);
   CHECK(widest >= 0.05);
-  WARN("Bryson-Denham l = 1/9: J = " << r.summary.objective << ", " << r.summary.mesh_nodes << " nodes, "
+  WARN("Bryson-Denham l = 1/9 (node-only " << o.state_constraints_at_nodes << "): J = " << r.summary.objective << ", " << r.summary.mesh_nodes << " nodes, "
                                      << r.summary.refinements << " refinements, "
                                      << r.summary.junction_intervals << " junction intervals, corner estimate "
                                      << r.summary.corner_error_estimate << ", " << r.summary.wall_time_s << " s");
@@ -150,7 +155,8 @@ TEST_CASE("relax_path_constraints: the smallest peak violation of an unmeetable 
   INFO(met.summary.full_report());
   REQUIRE(met.status == Status::kConverged);
   CHECK(met.free_parameters(0) == Approx(0.0).margin(1e-7));
-  CHECK(met.summary.objective == Approx(4.0).margin(1e-5));
+  // J = J' − s/w (s at the interior-point tolerance, amplified by 1/w).
+  CHECK(met.summary.objective - met.free_parameters(0) / 1e-4 == Approx(4.0).margin(1e-4));
 
   CHECK_THROWS_AS(relax_path_constraints(testing::make_double_integrator({1, 0}, {1, 1})), std::invalid_argument);
   CHECK_THROWS_AS(relax_path_constraints(hard, 0.0), std::invalid_argument);

@@ -38,11 +38,12 @@
 // The intervals around each detected junction are split until they are no
 // longer than `corner_resolution` (a fraction of the phase); from then on
 // their estimate no longer drives refinement (it is reported apart as
-// corner_error_estimate). Pure state constraints (no control derivative
-// at any point of the first guess) are enforced at the mesh nodes only:
-// imposed at the midpoints too, they fix both controls of every interval
-// on a constrained arc and leave an undamped node/midpoint oscillation of
-// the control ("ringing"), which an open-loop re-simulation cannot fly.
+// corner_error_estimate). Optionally (state_constraints_at_nodes), pure
+// state constraints (no control derivative at any point of the first
+// guess) are enforced at the mesh nodes only: imposed at the midpoints
+// too, they fix both controls of every interval on a constrained arc of
+// first order, which can leave an undamped node/midpoint oscillation of
+// the control ("ringing").
 // Refinement stops after max_refinements or before exceeding max_nodes
 // (kMeshLimit, with the solution of the last mesh).
 //
@@ -81,7 +82,15 @@ struct DirectOptions {
   bool corner_refinement = true;  // bracket path-constraint junctions (see above)
   double corner_resolution = 1e-3;  // junction intervals down to this τ length
   double active_tolerance = 1e-6;   // g ≥ −this: the constraint is active
-  bool state_constraints_at_nodes = true;  // pure state path constraints: nodes only
+  // Pure state path constraints at the mesh nodes only (off by default:
+  // the midpoints then go unchecked, and on the VLS q arc it does not stop
+  // the ringing, see docs/vls-ascent.md).
+  bool state_constraints_at_nodes = false;
+  // When the exact-Hessian solve of the first mesh ends infeasible, retry
+  // with the limited-memory Hessian (a poor first guess can mislead
+  // Newton). false: report kInfeasible at once (a caller that has its own
+  // evidence for infeasibility, e.g. a minimum-violation solve, and a budget).
+  bool retry_infeasible = true;
   int print_level = 0;            // Ipopt print_level (0..12), sent to `log`
   LogCallback log;
   // Ipopt options by name (https://coin-or.github.io/Ipopt/OPTIONS.html),
