@@ -297,6 +297,7 @@ void minimum_peak_dynamic_pressure(const Configuration& c, const SolveOptions& o
   libopt::SolveOptions s = solve_options(o);
   s.method = SolveMethod::kDirect;
   s.direct.mesh_refinement = false;
+  s.direct.nodes = 21;  // the peak to a few per cent is the evidence, not the trajectory
   const Guess guess = vls::cold_start_guess(c, relaxed, o.guess_nodes);
   say(o, "dynamic-pressure cap not met; minimum-violation solve for the smallest achievable peak");
   const libopt::SolveResult r = libopt::solve(relaxed, s, &guess);
@@ -317,8 +318,8 @@ void minimum_peak_dynamic_pressure(const Configuration& c, const SolveOptions& o
   // Infeasible beyond what verify's re-simulation allows a path constraint.
   f.infeasible = f.min_peak_pa > f.cap_pa * (1.0 + s.verify.resimulated_path_constraint);
   f.evidence = fmt("the smallest peak dynamic pressure on any ascent to the target orbit is %.0f Pa "
-                   "(minimum-violation solve: q/q_max - 1 <= s at every point, s >= 0 minimised, direct "
-                   "transcription; %.0f Pa on its dense re-simulation), ",
+                   "(minimum-violation solve: q/q_ref - 1 <= s at every point, s minimised, direct "
+                   "transcription on 21 nodes per phase; %.0f Pa on its dense re-simulation), ",
                    f.min_peak_pa, f.min_peak_dense_pa) +
                fmt("against a cap of %.6g Pa; that ascent reaches the orbit at t = %.1f s", f.cap_pa,
                    f.final_time_s) +

@@ -59,7 +59,7 @@ nlohmann::json summary_json(const std::string& config_name, const std::string& m
     const CapFeasibility& f = r.cap;
     json cap = {{"evidence", f.evidence},
                 {"cap_pa", f.cap_pa},
-                {"method", "minimum-violation solve: q/q_max - 1 <= s at every point, s >= 0 minimised "
+                {"method", "minimum-violation solve: q/q_ref - 1 <= s at every point, s minimised "
                            "(libopt::relax_path_constraints), direct transcription (Ipopt)"},
                 {"status", to_string(f.status)}};
     if (f.status == Status::kConverged) {

@@ -55,6 +55,24 @@ TEST_CASE("vls_ascent: the nominal vehicle exits 3 with the evidence in the summ
   fs::remove_all(out);
 }
 
+// About 2 minutes on the shared 2-core machine under load (630 Ipopt
+// iterations over the capped solve and the minimum-violation solve).
+TEST_CASE("vls_ascent: a 1 Pa dynamic-pressure cap exits 3 with the smallest achievable peak", "[.][slow]") {
+  const fs::path out = scratch("q1");
+  const fs::path config = fs::temp_directory_path() / "libopt_vls_q1.toml";
+  std::ofstream(config) << "[solver]\nmethod = \"direct\"\n[mission]\nmax_dynamic_pressure_pa = 1.0\n";
+  REQUIRE(run_program(std::string(VLS_ASCENT_EXE) + " --quiet --no-plots --config " + config.string() +
+                      " --output " + out.string()) == 3);
+  std::ifstream in(out / "summary.json");
+  const nlohmann::json s = nlohmann::json::parse(in);
+  CHECK(s.at("status") == "infeasible");
+  const auto& f = s.at("infeasible");
+  CHECK(f.at("status") == "converged");
+  // Measured 23.1 kPa (41-node capped solve, 21-node minimum-violation solve).
+  CHECK(f.at("min_peak_dynamic_pressure_pa").get<double>() == Approx(23095.0).epsilon(0.05));
+  fs::remove_all(out);
+}
+
 TEST_CASE("vls_ascent rejects bad input with exit code 2 and writes nothing") {
   const fs::path out = scratch("bad");
   const fs::path config = fs::temp_directory_path() / "libopt_vls_bad.toml";
