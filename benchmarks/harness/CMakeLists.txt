@@ -12,6 +12,7 @@ add_executable(libopt_bench
   lq_cases.cc
   staging_cases.cc
   vls_cases.cc
+  vls3d_cases.cc
   scipy_cases.cc)
 target_compile_definitions(libopt_bench PRIVATE
   LIBOPT_SCIPY_ORBIT_SCRIPT="${PROJECT_SOURCE_DIR}/benchmarks/scipy/orbit_transfer_solve_bvp.py")

@@ -4,8 +4,11 @@
 // solver APIs (and the drivers' case libraries) and add nothing numerical.
 #include <cstdint>
 #include <functional>
+#include <limits>
 #include <string>
 #include <vector>
+
+#include "libopt/solvers/direct.h"
 
 namespace bench {
 
@@ -24,6 +27,11 @@ struct Outcome {
   std::int64_t function_evaluations = kNotCounted;
   std::int64_t jacobian_evaluations = kNotCounted;
   std::int64_t hessian_evaluations = kNotCounted;  // direct (Ipopt) only
+  // Rows with a direct solve: where its time went (DirectSummary's split,
+  // summed over the direct solves of the row), s; NaN elsewhere.
+  double evaluation_s = std::numeric_limits<double>::quiet_NaN();  // NLP callbacks
+  double ipopt_s = std::numeric_limits<double>::quiet_NaN();       // Ipopt itself
+  double mesh_s = std::numeric_limits<double>::quiet_NaN();        // error estimates, refinement
   // External baselines time themselves (without interpreter start-up):
   // when set (≥ 0) the harness takes this instead of its own clock.
   double self_timed_s = -1.0;
@@ -44,8 +52,19 @@ std::vector<Case> orbit_cases(const std::vector<int>& threads, bool quick);
 std::vector<Case> lq_cases(bool quick);
 std::vector<Case> staging_cases(bool quick);
 std::vector<Case> vls_cases(const std::vector<int>& threads);
+std::vector<Case> vls3d_cases();
 // The SciPy baseline (benchmarks/scipy) when a python3 with SciPy exists.
 std::vector<Case> scipy_cases();
+
+// The options of every direct solve of the harness (orbit, LQ, VLS, 3-D
+// VLS): DirectOptions' defaults with the overrides of set_direct_overrides.
+libopt::DirectOptions direct_options();
+// --ipopt-option NAME=VALUE (an integer value as an integer option, a real
+// number — with a '.' or an exponent — as a numeric one, anything else as
+// a string) and --direct-nodes N (first mesh; 0 keeps the default), so
+// that settings can be compared in one run on one machine. Throws
+// std::invalid_argument for an entry without '='.
+void set_direct_overrides(const std::vector<std::string>& ipopt_options, int nodes);
 
 // Every applicable (problem, method) pair, each problem's reference method
 // first; shooting once per thread count. `quick` keeps the cheap cases only

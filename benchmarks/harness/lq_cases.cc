@@ -65,7 +65,7 @@ Outcome collocation() {
 Outcome direct() {
   const LqData d = rvbar_vbar();
   const std::vector<StateGuess> guess = {decaying_states(d.x0)};
-  const DirectResult r = solve_direct(finite_horizon(d), &guess, DirectOptions());
+  const DirectResult r = solve_direct(finite_horizon(d), &guess, direct_options());
   return outcome_of(r, r.summary.objective);  // J itself: a minimised cost, no sign flip
 }
 

@@ -7,6 +7,7 @@
 // run. See benchmarks/README.md.
 //
 //   libopt_bench [--quick] [--threads 1,2] [--repeat 5] [--problems a,b] [--output DIR]
+//                [--ipopt-option NAME=VALUE ...] [--direct-nodes N]
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -28,6 +29,11 @@ double median_of_sorted(const std::vector<double>& v) {
   return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
 }
 
+double median(std::vector<double> v) {
+  std::sort(v.begin(), v.end());
+  return median_of_sorted(v);
+}
+
 // The same answer from every run (the solvers are deterministic, whatever
 // the thread count); a difference means a bug, so it is reported.
 bool same_answer(const bench::Outcome& a, const bench::Outcome& b) {
@@ -46,17 +52,27 @@ bench::Row measure(const bench::Case& c, int warmup, int repeat) {
   row.reference = c.reference;
   std::vector<bench::Outcome> outcomes;
   for (int i = 0; i < warmup; ++i) outcomes.push_back(c.run());
-  std::vector<double> times;
+  std::vector<double> times, evaluation, ipopt, mesh, other;
   for (int i = 0; i < repeat; ++i) {
     const auto t0 = std::chrono::steady_clock::now();
     outcomes.push_back(c.run());
     const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-    times.push_back(outcomes.back().self_timed_s >= 0.0 ? outcomes.back().self_timed_s : wall);
+    const bench::Outcome& o = outcomes.back();
+    times.push_back(o.self_timed_s >= 0.0 ? o.self_timed_s : wall);
+    if (!std::isnan(o.evaluation_s)) {
+      evaluation.push_back(o.evaluation_s);
+      ipopt.push_back(o.ipopt_s);
+      mesh.push_back(o.mesh_s);
+      other.push_back(times.back() - o.evaluation_s - o.ipopt_s - o.mesh_s);
+    }
   }
   row.outcome = outcomes.back();
   for (const bench::Outcome& o : outcomes) row.identical_runs = row.identical_runs && same_answer(o, row.outcome);
   std::sort(times.begin(), times.end());
   row.time = {median_of_sorted(times), times.front(), times.back()};
+  // Each part's own median (the parts of one run need not sum to its total).
+  if (evaluation.size() == times.size())
+    row.split = {median(evaluation), median(ipopt), median(mesh), median(other)};
   return row;
 }
 
@@ -121,6 +137,8 @@ int main(int argc, char** argv) {
   std::vector<int> threads;
   std::vector<std::string> problems;
   std::string output = "bench-out";
+  std::vector<std::string> ipopt_options;
+  int direct_nodes = 0;
   app.add_flag("--quick", quick, "tiny configuration (smoke test): cheap cases, no warm-up, at most 2 timed runs");
   app.add_option("--threads", threads, "thread counts for multiple shooting (default 1..all cores)")
       ->delimiter(',')
@@ -128,7 +146,12 @@ int main(int argc, char** argv) {
   app.add_option("--repeat", repeat, "timed runs per case (after one warm-up)")->check(CLI::Range(1, 1000));
   app.add_option("--problems", problems, "run only these problems (default: all)")->delimiter(',');
   app.add_option("--output", output, "directory for results.json and results.csv");
+  app.add_option("--ipopt-option", ipopt_options,
+                 "NAME=VALUE for every direct solve (repeatable; to compare settings in one run)");
+  app.add_option("--direct-nodes", direct_nodes, "first mesh of every direct solve (default DirectOptions::nodes)")
+      ->check(CLI::Range(2, 100000));
   return driver::run_driver(app, argc, argv, [&]() -> int {
+    bench::set_direct_overrides(ipopt_options, direct_nodes);
     if (threads.empty()) threads = all_core_counts();
     // Ascending, so the 1-thread row a speed-up is measured against comes first.
     std::sort(threads.begin(), threads.end());

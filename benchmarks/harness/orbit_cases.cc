@@ -47,7 +47,7 @@ CollocationResult collocate(const IndirectMpbvp& bvp, const MpbvpSolution& guess
 
 DirectResult transcribe(const IndirectMpbvp& bvp) {
   const std::vector<StateGuess> guess = {orbit_raising::spiral_state_guess()};
-  return solve_direct(bvp.problem(), &guess, DirectOptions());
+  return solve_direct(bvp.problem(), &guess, direct_options());
 }
 
 Outcome collocation(double tolerance) {

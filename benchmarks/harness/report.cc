@@ -37,6 +37,10 @@ std::vector<std::pair<std::string, Json>> fields(const Row& r) {
       {"reference", r.reference},
       {"agreement", number(r.agreement)},
       {"identical_runs", r.identical_runs},
+      {"evaluation_s", number(r.split.evaluation_s)},
+      {"ipopt_s", number(r.split.ipopt_s)},
+      {"mesh_s", number(r.split.mesh_s)},
+      {"other_s", number(r.split.other_s)},
   };
 }
 
@@ -60,8 +64,9 @@ std::string format_count(std::int64_t n) { return n == kNotCounted ? "–" : std
 
 std::string markdown_header() {
   return "| problem | method | threads | median (s) | min (s) | max (s) | speed-up | efficiency | "
-         "iterations | f evals | J evals | objective | agreement | max residual |\n"
-         "| --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- |\n";
+         "iterations | f evals | J evals | objective | agreement | max residual | "
+         "eval (s) | Ipopt (s) | mesh (s) | other (s) |\n"
+         "| --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- |\n";
 }
 
 std::string markdown_row(const Row& r) {
@@ -72,7 +77,9 @@ std::string markdown_row(const Row& r) {
                   format("%.2f", r.efficiency) + " | " + format_count(o.iterations) + " | " +
                   format_count(o.function_evaluations) + " | " + format_count(o.jacobian_evaluations) +
                   " | " + format("%.10g", o.objective) + " | " + format("%.1e", r.agreement) + " | " +
-                  format("%.1e", o.max_residual) + " |";
+                  format("%.1e", o.max_residual) + " | " + format("%.4g", r.split.evaluation_s) + " | " +
+                  format("%.4g", r.split.ipopt_s) + " | " + format("%.4g", r.split.mesh_s) + " | " +
+                  format("%.4g", r.split.other_s) + " |";
   if (!o.converged) s += " **not converged**";
   return s + "\n";
 }

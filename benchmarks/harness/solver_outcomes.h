@@ -6,12 +6,17 @@
 #include "libopt/solvers/collocation.h"
 #include "libopt/solvers/direct.h"
 #include "libopt/solvers/shooting.h"
+#include "libopt/solve.h"
 
 namespace bench {
 
 Outcome outcome_of(const libopt::CollocationResult& r, double objective);
 Outcome outcome_of(const libopt::ShootingResult& r, double objective);
 Outcome outcome_of(const libopt::DirectResult& r, double objective);
+// A libopt::solve result: status (converged = verified), counts summed over
+// the steps, the direct steps' time split, libopt::verify's event residual;
+// the objective is left to the caller.
+Outcome outcome_of(const libopt::SolveResult& r);
 
 // A solve started from another's result (direct → indirect): the second's
 // status, objective and residual; iterations and evaluation counts summed.

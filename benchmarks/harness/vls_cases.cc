@@ -9,6 +9,7 @@
 #include "libopt/problems/vls/ascent.h"
 #include "libopt/problems/vls/guess.h"
 #include "libopt/solve.h"
+#include "solver_outcomes.h"
 
 namespace bench {
 
@@ -29,16 +30,10 @@ Outcome ascent(SolveMethod method, int threads, bool cold_guess) {
   o.collocation.residual_tolerance = 1e-6;
   o.collocation.newton.max_iterations = 40;
   o.shooting.threads = threads;
+  o.direct = direct_options();
   const Guess guess = vls::cold_start_guess(c, problem);
   const SolveResult r = solve(problem, o, cold_guess ? &guess : nullptr);
-  Outcome out;
-  out.converged = r.status == Status::kConverged;
-  out.message = r.message;
-  out.iterations = r.iterations();
-  if (const VerificationCheck* e = r.verification.find("event_residual")) out.max_residual = e->value;
-  out.function_evaluations = r.function_evaluations();
-  out.jacobian_evaluations = r.jacobian_evaluations();
-  if (r.hessian_evaluations() > 0) out.hessian_evaluations = r.hessian_evaluations();
+  Outcome out = outcome_of(r);
   if (!r.trajectory.phases.empty()) {
     const auto& p = r.trajectory.phases.back();
     out.objective = p.x(4, p.x.cols() - 1);  // final mass, kg

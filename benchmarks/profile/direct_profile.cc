@@ -1,7 +1,9 @@
 // Repeats the direct solve of one problem for profiling:
-//   direct_profile orbit|vls [runs]
-// and prints, per run, the wall time, the objective and Ipopt's counts.
+//   direct_profile orbit|vls|vls3d [runs]
+// and prints, per run, the wall time, the objective, Ipopt's counts and
+// where the direct solve's time went (DirectSummary's split).
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <string>
@@ -9,7 +11,9 @@
 
 #include "libopt/problems/orbit_raising.h"
 #include "libopt/problems/vls/ascent.h"
+#include "libopt/problems/vls/ascent3d.h"
 #include "libopt/problems/vls/guess.h"
+#include "libopt/problems/vls/guess3d.h"
 #include "libopt/solve.h"
 #include "libopt/solvers/direct.h"
 
@@ -26,9 +30,26 @@ void orbit() {
     o.log = [](LogLevel, const std::string& line) { std::printf("  %s\n", line.c_str()); };
   const DirectResult r = solve_direct(problem, &guess, o);
   const auto& x = r.phases.back().x;
-  std::printf("orbit: %s r(tf) = %.10f, %d iterations, %d refinements, %d nodes, %.4f s\n",
+  std::printf("orbit: %s r(tf) = %.10f, %d iterations, %d refinements, %d nodes, %.4f s "
+              "(evaluations %.4f s, Ipopt %.4f s, mesh %.4f s)\n",
               to_string(r.status).c_str(), x(0, x.cols() - 1), r.summary.iterations,
-              r.summary.refinements, r.summary.mesh_nodes, r.summary.wall_time_s);
+              r.summary.refinements, r.summary.mesh_nodes, r.summary.wall_time_s,
+              r.summary.evaluation_time_s, r.summary.ipopt_time_s, r.summary.mesh_time_s);
+}
+
+// The direct steps' time split of a libopt::solve run, as text.
+std::string direct_split(const SolveResult& r) {
+  double e = 0.0, i = 0.0, m = 0.0, d = 0.0;
+  for (const SolveStep& s : r.steps) {
+    if (s.method.rfind("direct", 0) != 0) continue;
+    e += s.evaluation_time_s;
+    i += s.ipopt_time_s;
+    m += s.mesh_time_s;
+    d += s.wall_time_s;
+  }
+  char buf[160];
+  std::snprintf(buf, sizeof buf, "direct %.4f s: evaluations %.4f s, Ipopt %.4f s, mesh %.4f s", d, e, i, m);
+  return buf;
 }
 
 // The VLS thesis ascent by the direct path from its cold-start guess, as
@@ -41,8 +62,25 @@ void vls_thesis() {
   o.method = SolveMethod::kDirect;
   const SolveResult r = solve(problem, o, &guess);
   const auto& p = r.trajectory.phases.back();
-  std::printf("vls: %s m_f = %.7f, %d iterations, %.4f s\n", to_string(r.status).c_str(),
-              p.x(4, p.x.cols() - 1), r.iterations(), r.wall_time_s);
+  std::printf("vls: %s m_f = %.7f, %d iterations, %.4f s (%s)\n", to_string(r.status).c_str(),
+              p.x(4, p.x.cols() - 1), r.iterations(), r.wall_time_s, direct_split(r).c_str());
+}
+
+// The 3-D thesis ascent due east by the direct path from initial_guess_3d
+// (the harness's vls3d/direct row).
+void vls3d() {
+  const vls::Configuration c = vls::named_configuration("thesis");
+  const double inclination = std::abs(vls::pad_latitude_rad(c)), radius = c.mission.target_radius_m;
+  const OcpProblem problem = vls::make_problem_3d(c, vls::Ascent3dOptions{}, inclination, radius);
+  const Guess guess = vls::initial_guess_3d(c, problem, inclination, radius, vls::Ascent3dOptions{},
+                                            vls::AzimuthBranch::kNorthward, 11);
+  SolveOptions o;
+  o.method = SolveMethod::kDirect;
+  o.guess_points = 11;
+  const SolveResult r = solve(problem, o, &guess);
+  const auto& p = r.trajectory.phases.back();
+  std::printf("vls3d: %s m_f = %.7f, %d iterations, %.4f s (%s)\n", to_string(r.status).c_str(),
+              p.x(6, p.x.cols() - 1), r.iterations(), r.wall_time_s, direct_split(r).c_str());
 }
 
 }  // namespace
@@ -51,7 +89,9 @@ int main(int argc, char** argv) {
   const std::string which = argc > 1 ? argv[1] : "orbit";
   const int runs = argc > 2 ? std::atoi(argv[2]) : 10;
   for (int i = 0; i < runs; ++i) {
-    if (which == "vls") vls_thesis(); else orbit();
+    if (which == "vls") vls_thesis();
+    else if (which == "vls3d") vls3d();
+    else orbit();
   }
   return 0;
 }

@@ -5,8 +5,9 @@
 
 results.json and results.csv must exist with one row per case and every key
 documented in benchmarks/README.md, every PROBLEM must have a row, every row
-must have converged, and a row compared with a reference method must agree
-with it to 1e-5 relative (deterministic numerics; timings are never checked).
+must have converged, a row with a direct solve must have its time split, and
+a row compared with a reference method must agree with it to 1e-5 relative
+(deterministic numerics; timings are never checked).
 Exits 1 with a message on the first failure.
 """
 import csv
@@ -16,7 +17,8 @@ import sys
 KEYS = ["problem", "method", "threads", "median_s", "min_s", "max_s", "iterations",
         "objective", "max_residual", "converged", "speedup_vs_1_thread", "efficiency",
         "function_evaluations", "jacobian_evaluations", "hessian_evaluations",
-        "reference", "agreement", "identical_runs"]
+        "reference", "agreement", "identical_runs", "evaluation_s", "ipopt_s", "mesh_s", "other_s"]
+SPLIT = ["evaluation_s", "ipopt_s", "mesh_s"]
 MAX_AGREEMENT = 1e-5
 
 
@@ -48,6 +50,11 @@ def main(directory, problems):
             fail(f"{name} did not converge: {row.get('message', '')}")
         if not row["min_s"] <= row["median_s"] <= row["max_s"]:
             fail(f"{name}: median time outside [min, max]")
+        # A direct solve's time split is measured (never compared with a figure).
+        if row["method"] in ("direct", "direct+indirect"):
+            bad = [k for k in SPLIT if row[k] is None or row[k] < 0]
+            if bad:
+                fail(f"{name}: no time split ({bad})")
         if row["agreement"] is not None and row["agreement"] > MAX_AGREEMENT:
             fail(f"{name} disagrees with {row['reference']}: {row['agreement']:.3g}")
     seen = {row["problem"] for row in rows}

@@ -68,7 +68,8 @@ std::string DirectSummary::full_report() const {
     << "  error estimate:       " << error_estimate << (mesh_converged ? " (met)" : " (not met)")
     << "\n"
     << "  Hessian:              " << (hessian_fallback ? "limited-memory (" + hessian_fallback_reason + ")" : std::string("as requested")) << "\n"
-    << "  wall time:            " << wall_time_s << " s\n";
+    << "  wall time:            " << wall_time_s << " s (evaluations " << evaluation_time_s << " s, Ipopt "
+    << ipopt_time_s << " s, mesh refinement " << mesh_time_s << " s)\n";
   return s.str();
 }
 
@@ -176,7 +177,24 @@ void count_evaluations(const IpoptRun& run, DirectSummary* sum) {
   sum->constraint_evaluations += run.constraint_evaluations;
   sum->jacobian_evaluations += run.jacobian_evaluations;
   sum->hessian_evaluations += run.hessian_evaluations;
+  sum->evaluation_time_s += run.evaluation_time_s;
+  sum->ipopt_time_s += run.ipopt_time_s;
 }
+
+// Adds the wall time of its scope to *total (DirectSummary::mesh_time_s).
+class ScopeTimer {
+ public:
+  explicit ScopeTimer(double* total) : total_(total), start_(std::chrono::steady_clock::now()) {}
+  ~ScopeTimer() {
+    *total_ += std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
+  }
+  ScopeTimer(const ScopeTimer&) = delete;
+  ScopeTimer& operator=(const ScopeTimer&) = delete;
+
+ private:
+  double* total_;
+  std::chrono::steady_clock::time_point start_;
+};
 
 }  // namespace
 
@@ -263,7 +281,11 @@ DirectResult solve_direct(const OcpProblem& problem, const std::vector<StateGues
       return finish(run.status, run.message);
     }
     sum.constraint_violation = violation(*nlp, run.x);
-    const std::vector<Eigen::VectorXd> error = nlp->error_estimate(run.x.data(), &sum.error_estimate);
+    std::vector<Eigen::VectorXd> error;
+    {
+      ScopeTimer timer(&sum.mesh_time_s);
+      error = nlp->error_estimate(run.x.data(), &sum.error_estimate);
+    }
     sum.mesh_converged = sum.error_estimate <= options.mesh_tolerance;
     fill_result(problem, *nlp, run, &result);
     if (run.status != Status::kConverged) return finish(run.status, run.message);
@@ -276,6 +298,7 @@ DirectResult solve_direct(const OcpProblem& problem, const std::vector<StateGues
                                             " above the target after " +
                                             std::to_string(sum.refinements) + " refinements");
     }
+    ScopeTimer timer(&sum.mesh_time_s);  // to the end of this pass
     std::vector<Eigen::VectorXd> next = refine(*nlp, error, options.mesh_tolerance);
     if (total_nodes(next) > options.max_nodes) {
       return finish(Status::kMeshLimit, "refinement needs " + std::to_string(total_nodes(next)) +

@@ -1,9 +1,11 @@
 #include "ipopt_adapter.h"
 
+#include <chrono>
 #include <cstdarg>
 #include <cstdio>
 #include <exception>
 #include <sstream>
+#include <utility>
 #include <vector>
 
 #include <IpIpoptApplication.hpp>
@@ -90,15 +92,15 @@ class TranscriptionTnlp final : public Ipopt::TNLP {
     return true;
   }
   bool eval_f(Ipopt::Index, const Ipopt::Number* x, bool new_x, Ipopt::Number& f) override {
-    return note(guard([&] { return nlp_.objective(x, fresh(new_x), &f); }));
+    return note(timed([&] { return nlp_.objective(x, fresh(new_x), &f); }));
   }
   bool eval_grad_f(Ipopt::Index, const Ipopt::Number* x, bool new_x,
                    Ipopt::Number* grad) override {
-    return note(guard([&] { return nlp_.objective_gradient(x, fresh(new_x), grad); }));
+    return note(timed([&] { return nlp_.objective_gradient(x, fresh(new_x), grad); }));
   }
   bool eval_g(Ipopt::Index, const Ipopt::Number* x, bool new_x, Ipopt::Index,
               Ipopt::Number* g) override {
-    return note(guard([&] { return nlp_.constraints(x, fresh(new_x), g); }));
+    return note(timed([&] { return nlp_.constraints(x, fresh(new_x), g); }));
   }
   bool eval_jac_g(Ipopt::Index, const Ipopt::Number* x, bool new_x, Ipopt::Index,
                   Ipopt::Index, Ipopt::Index* rows, Ipopt::Index* cols,
@@ -107,7 +109,7 @@ class TranscriptionTnlp final : public Ipopt::TNLP {
       nlp_.jacobian_structure(rows, cols);
       return true;
     }
-    return note(guard([&] { return nlp_.jacobian_values(x, fresh(new_x), values); }));
+    return note(timed([&] { return nlp_.jacobian_values(x, fresh(new_x), values); }));
   }
   bool eval_h(Ipopt::Index, const Ipopt::Number* x, bool new_x, Ipopt::Number obj_factor,
               Ipopt::Index, const Ipopt::Number* lambda, bool, Ipopt::Index,
@@ -118,7 +120,7 @@ class TranscriptionTnlp final : public Ipopt::TNLP {
     }
     if (new_x) ws_.valid = false;
     const bool ok =
-        guard([&] { return nlp_.hessian_values(x, obj_factor, lambda, values, &scratch_); });
+        timed([&] { return nlp_.hessian_values(x, obj_factor, lambda, values, &scratch_); });
     if (!ok && guard([&] { return nlp_.evaluate_first(x, &ws_); })) run_->hessian_failed = true;
     return ok;
   }
@@ -149,6 +151,15 @@ class TranscriptionTnlp final : public Ipopt::TNLP {
   Workspace* fresh(bool new_x) {
     if (new_x) ws_.valid = false;
     return &ws_;
+  }
+  // guard(f), its wall time added to the run's evaluation time (two clock
+  // reads per callback: noise against even the cheapest evaluation).
+  template <class F>
+  bool timed(F&& f) {
+    const auto t0 = std::chrono::steady_clock::now();
+    const bool ok = guard(std::forward<F>(f));
+    run_->evaluation_time_s += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    return ok;
   }
   template <class F>
   bool guard(F&& f) {
@@ -231,10 +242,9 @@ Mapped map_status(Ipopt::ApplicationReturnStatus s) {
   return {Status::kSolverFailure, "unknown", "unknown Ipopt return code"};
 }
 
-}  // namespace
-
-IpoptRun run_ipopt(const Transcription& nlp, const Eigen::VectorXd& start,
-                   const DirectOptions& options, const WarmStart* warm) {
+// One Ipopt solve (run_ipopt without its timer).
+IpoptRun run_ipopt_untimed(const Transcription& nlp, const Eigen::VectorXd& start,
+                           const DirectOptions& options, const WarmStart* warm) {
   IpoptRun run;
   Ipopt::SmartPtr<Ipopt::IpoptApplication> app = new Ipopt::IpoptApplication(false);
   if (options.log && options.print_level > 0) {
@@ -313,6 +323,17 @@ IpoptRun run_ipopt(const Transcription& nlp, const Eigen::VectorXd& start,
     run.jacobian_evaluations = jac;
     run.hessian_evaluations = hess;
   }
+  return run;
+}
+
+}  // namespace
+
+IpoptRun run_ipopt(const Transcription& nlp, const Eigen::VectorXd& start,
+                   const DirectOptions& options, const WarmStart* warm) {
+  const auto t0 = std::chrono::steady_clock::now();
+  IpoptRun run = run_ipopt_untimed(nlp, start, options, warm);
+  run.ipopt_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count() -
+                     run.evaluation_time_s;
   return run;
 }
 

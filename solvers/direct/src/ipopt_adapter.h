@@ -18,6 +18,9 @@ struct IpoptRun {
   std::string message;
   int iterations = 0;
   int constraint_evaluations = 0, jacobian_evaluations = 0, hessian_evaluations = 0;
+  // Wall time of this solve (see DirectSummary): in the evaluation
+  // callbacks, and in Ipopt itself (the rest of run_ipopt).
+  double evaluation_time_s = 0.0, ipopt_time_s = 0.0;
   bool has_solution = false;  // finalize_solution was called
   double objective = 0.0;     // scaled J̃
   Eigen::VectorXd x, lambda;  // primal point and constraint multipliers

@@ -82,7 +82,7 @@ DirectOutcome run_direct(const OcpProblem& stated, const Guess& guess, Run& run,
     evaluate_along(problem, &out.trajectory);
   }
   SolveStep step{label, s.status, s.message, s.iterations, s.constraint_evaluations, s.jacobian_evaluations,
-                 s.hessian_evaluations, seconds_since(t0)};
+                 s.hessian_evaluations, seconds_since(t0), s.evaluation_time_s, s.ipopt_time_s, s.mesh_time_s};
   run.add(step);
   return out;
 }

@@ -115,6 +115,9 @@ struct SolveStep {
   std::int64_t jacobian_evaluations = 0;
   std::int64_t hessian_evaluations = 0;
   double wall_time_s = 0.0;
+  // Direct steps: where the solve's time went (DirectSummary's
+  // evaluation_time_s, ipopt_time_s, mesh_time_s); 0 on other steps.
+  double evaluation_time_s = 0.0, ipopt_time_s = 0.0, mesh_time_s = 0.0;
 };
 
 struct SolveResult {

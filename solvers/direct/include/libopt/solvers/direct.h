@@ -99,6 +99,16 @@ struct DirectSummary {
   bool hessian_fallback = false;   // the exact-Hessian solve failed: quasi-Newton used
   std::string hessian_fallback_reason;
   double wall_time_s = 0.0;
+  // Where wall_time_s went (steady_clock, summed over meshes and retries):
+  // evaluation: Ipopt's callbacks evaluating f, ∇f, g, the constraint
+  // Jacobian and the Lagrangian Hessian (the problem's functions, their AD
+  // derivatives and the sparse assembly of the values); ipopt: the rest of
+  // each Ipopt solve (its linear algebra — MUMPS analysis, factorisations,
+  // solves —, line search, setup); mesh: the error estimates and each
+  // refinement (new mesh, its transcription and sparsity pattern, the
+  // solution and multipliers interpolated onto it). The remainder is the
+  // first transcription, the start point and the result's assembly.
+  double evaluation_time_s = 0.0, ipopt_time_s = 0.0, mesh_time_s = 0.0;
   std::string brief_report() const;
   std::string full_report() const;
 };
