@@ -2,12 +2,14 @@
 // controls), through the one-call libopt::solve from the cold-start guess
 // initial_guess_3d, as `vls_ascent --model 3d` solves it by default: due
 // east (inclination = |pad latitude|, northward branch), the configuration's
-// target radius, the pad moving with the Earth. Direct → collocation
-// handoff (the reference: the driver's default path, the indirect optimum)
-// and direct alone. Each row's time includes libopt::verify.
+// target radius, the pad moving with the Earth. Two configurations: `thesis`
+// (3 burns, minimum time) and `vls-4stage` (4 burns and a coast, maximum
+// final mass: the sweep's problem). Direct → collocation handoff (the
+// reference: the driver's default path, the indirect optimum) and direct
+// alone. Each row's time includes libopt::verify.
 #include <cmath>
-#include <cstdlib>
 #include <string>
+#include <utility>
 
 #include "cases.h"
 #include "libopt/problems/vls/ascent3d.h"
@@ -21,16 +23,11 @@ namespace {
 
 using namespace libopt;
 
-constexpr const char* kProblem = "vls3d";
-const std::string kReference = std::string(kProblem) + "/direct+indirect";
 // The vls_ascent driver's guess nodes per phase and collocation defect.
 constexpr int kGuessNodes = 11;
 
-// TEMPORARY exploration hook.
-const char* config_name() { return std::getenv("VLS3D_CONFIG") ? std::getenv("VLS3D_CONFIG") : "thesis"; }
-
-Outcome ascent3d(SolveMethod method) {
-  const vls::Configuration c = vls::named_configuration(config_name());
+Outcome ascent3d(const std::string& configuration, SolveMethod method) {
+  const vls::Configuration c = vls::named_configuration(configuration);
   const double inclination = std::abs(vls::pad_latitude_rad(c));
   const double radius = c.mission.target_radius_m;
   const vls::Ascent3dOptions options;
@@ -55,10 +52,16 @@ Outcome ascent3d(SolveMethod method) {
 }  // namespace
 
 std::vector<Case> vls3d_cases() {
-  return {
-      {kProblem, "direct+indirect", 1, kReference, []() { return ascent3d(SolveMethod::kDirectThenCollocation); }},
-      {kProblem, "direct", 1, kReference, []() { return ascent3d(SolveMethod::kDirect); }},
-  };
+  std::vector<Case> cases;
+  for (const auto& [problem, configuration] :
+       {std::pair<std::string, std::string>{"vls3d", "thesis"}, {"vls3d_4stage", "vls-4stage"}}) {
+    const std::string reference = problem + "/direct+indirect";
+    const std::string c = configuration;
+    cases.push_back({problem, "direct+indirect", 1, reference,
+                     [c]() { return ascent3d(c, SolveMethod::kDirectThenCollocation); }});
+    cases.push_back({problem, "direct", 1, reference, [c]() { return ascent3d(c, SolveMethod::kDirect); }});
+  }
+  return cases;
 }
 
 }  // namespace bench

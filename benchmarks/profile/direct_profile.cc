@@ -21,6 +21,14 @@ using namespace libopt;
 
 namespace {
 
+// PROFILE_PRINT_LEVEL=N: Ipopt's iteration log at print_level N (e.g. 5:
+// one line per iteration with the inertia corrections), on stdout.
+void ipopt_log(DirectOptions* o) {
+  if (!std::getenv("PROFILE_PRINT_LEVEL")) return;
+  o->print_level = std::atoi(std::getenv("PROFILE_PRINT_LEVEL"));
+  o->log = [](LogLevel, const std::string& line) { std::printf("  %s\n", line.c_str()); };
+}
+
 void orbit() {
   const OcpProblem problem = orbit_raising::make_problem();
   const std::vector<StateGuess> guess = {orbit_raising::spiral_state_guess()};
@@ -28,6 +36,7 @@ void orbit() {
   if (std::getenv("PROFILE_NODES")) o.nodes = std::atoi(std::getenv("PROFILE_NODES"));
   if (std::getenv("PROFILE_VERBOSE"))
     o.log = [](LogLevel, const std::string& line) { std::printf("  %s\n", line.c_str()); };
+  ipopt_log(&o);
   const DirectResult r = solve_direct(problem, &guess, o);
   const auto& x = r.phases.back().x;
   std::printf("orbit: %s r(tf) = %.10f, %d iterations, %d refinements, %d nodes, %.4f s "
@@ -60,6 +69,7 @@ void vls_thesis() {
   const Guess guess = vls::cold_start_guess(c, problem);
   SolveOptions o;
   o.method = SolveMethod::kDirect;
+  ipopt_log(&o.direct);
   const SolveResult r = solve(problem, o, &guess);
   const auto& p = r.trajectory.phases.back();
   std::printf("vls: %s m_f = %.7f, %d iterations, %.4f s (%s)\n", to_string(r.status).c_str(),
@@ -77,6 +87,7 @@ void vls3d() {
   SolveOptions o;
   o.method = SolveMethod::kDirect;
   o.guess_points = 11;
+  ipopt_log(&o.direct);
   const SolveResult r = solve(problem, o, &guess);
   const auto& p = r.trajectory.phases.back();
   std::printf("vls3d: %s m_f = %.7f, %d iterations, %.4f s (%s)\n", to_string(r.status).c_str(),
