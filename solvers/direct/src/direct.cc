@@ -75,7 +75,8 @@ std::string DirectSummary::full_report() const {
     << corner_error_estimate << "; " << node_only_path_constraints
     << " state constraints at the nodes only\n"
     << "  Hessian:              " << (hessian_fallback ? "limited-memory (" + hessian_fallback_reason + ")" : std::string("as requested")) << "\n"
-    << "  wall time:            " << wall_time_s << " s\n";
+    << "  wall time:            " << wall_time_s << " s (evaluations " << evaluation_time_s << " s, Ipopt "
+    << ipopt_time_s << " s, mesh refinement " << mesh_time_s << " s)\n";
   return s.str();
 }
 
@@ -223,7 +224,24 @@ void count_evaluations(const IpoptRun& run, DirectSummary* sum) {
   sum->constraint_evaluations += run.constraint_evaluations;
   sum->jacobian_evaluations += run.jacobian_evaluations;
   sum->hessian_evaluations += run.hessian_evaluations;
+  sum->evaluation_time_s += run.evaluation_time_s;
+  sum->ipopt_time_s += run.ipopt_time_s;
 }
+
+// Adds the wall time of its scope to *total (DirectSummary::mesh_time_s).
+class ScopeTimer {
+ public:
+  explicit ScopeTimer(double* total) : total_(total), start_(std::chrono::steady_clock::now()) {}
+  ~ScopeTimer() {
+    *total_ += std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
+  }
+  ScopeTimer(const ScopeTimer&) = delete;
+  ScopeTimer& operator=(const ScopeTimer&) = delete;
+
+ private:
+  double* total_;
+  std::chrono::steady_clock::time_point start_;
+};
 
 }  // namespace
 
@@ -320,9 +338,13 @@ DirectResult solve_direct(const OcpProblem& problem, const std::vector<StateGues
     }
     sum.constraint_violation = violation(*nlp, run.x);
     double raw_error = 0.0;
-    const std::vector<Eigen::VectorXd> error = nlp->error_estimate(run.x.data(), &raw_error);
+    std::vector<Eigen::VectorXd> error;
     std::vector<std::vector<bool>> corner;
-    if (options.corner_refinement) corner = nlp->junction_intervals(run.x.data(), options.active_tolerance);
+    {
+      ScopeTimer timer(&sum.mesh_time_s);
+      error = nlp->error_estimate(run.x.data(), &raw_error);
+      if (options.corner_refinement) corner = nlp->junction_intervals(run.x.data(), options.active_tolerance);
+    }
     const CornerSplit split = split_corners(*nlp, error, corner, options.corner_resolution);
     sum.error_estimate = split.judged_max;
     sum.corner_error_estimate = split.corner_max;
@@ -341,6 +363,7 @@ DirectResult solve_direct(const OcpProblem& problem, const std::vector<StateGues
                          : std::string("path-constraint junctions not resolved to the corner resolution")) +
                         " after " + std::to_string(sum.refinements) + " refinements (max_refinements)");
     }
+    ScopeTimer timer(&sum.mesh_time_s);  // to the end of this pass
     std::vector<Eigen::VectorXd> next =
         refine(*nlp, split.judged, options.mesh_tolerance, corner, options.corner_resolution);
     if (total_nodes(next) > options.max_nodes) {
