@@ -75,5 +75,16 @@ OptimalityReport check_optimality(const StagingProblem& problem, const std::vect
   return r;
 }
 
+void conclude_with_optimality_check(const StagingProblem& problem, StagingSolution* solution,
+                                    const OptimalityTolerances& tolerances) {
+  const OptimalityReport kkt = check_optimality(problem, solution->lambda, tolerances);
+  if (kkt.satisfied) {
+    solution->status = Status::kConverged;
+  } else {
+    solution->status = Status::kUnverified;
+    solution->message = "optimality check failed: " + kkt.message;
+  }
+}
+
 }  // namespace stage_mass
 }  // namespace libopt

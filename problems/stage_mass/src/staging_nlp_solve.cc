@@ -57,13 +57,7 @@ StagingNlpResult solve_staging_nlp(const StagingProblem& problem, const StagingN
   OptimalityTolerances tol;
   tol.delta_v_relative = 1e-10;
   tol.stationarity = 1e-6;
-  const OptimalityReport kkt = check_optimality(problem, s.lambda, tol);
-  if (kkt.satisfied) {
-    s.status = Status::kConverged;
-  } else {
-    s.status = Status::kUnverified;
-    s.message = "optimality check failed: " + kkt.message;
-  }
+  conclude_with_optimality_check(problem, &s, tol);
   return r;
 }
 

@@ -238,13 +238,7 @@ SweepResult solve_sweep(const StagingProblem& problem, const SweepOptions& optio
   s.reduced_lambda = last.stationary_lambda;
   s.lambda = expand_lambda(last.stationary_lambda, removed, problem.stages());
   s.lambda_T = last.stationary_lambda_T;
-  const OptimalityReport kkt = check_optimality(problem, s.lambda);
-  if (kkt.satisfied) {
-    s.status = Status::kConverged;
-  } else {
-    s.status = Status::kUnverified;
-    s.message = "optimality check failed: " + kkt.message;
-  }
+  conclude_with_optimality_check(problem, &s);
   return r;
 }
 

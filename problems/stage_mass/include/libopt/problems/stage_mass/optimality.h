@@ -37,5 +37,10 @@ OptimalityReport check_optimality(const StagingProblem& problem,
                                   const std::vector<double>& lambda,
                                   const OptimalityTolerances& tolerances = {});
 
+// Ends a method's solution: kConverged when check_optimality passes on its
+// λ, else kUnverified with the check's failure as the message.
+void conclude_with_optimality_check(const StagingProblem& problem, StagingSolution* solution,
+                                    const OptimalityTolerances& tolerances = {});
+
 }  // namespace stage_mass
 }  // namespace libopt
