@@ -7,20 +7,11 @@
 #include <catch2/catch.hpp>
 
 #include "libopt/arc_structure.h"
+#include "scalar_phases.h"
 
 using namespace libopt;
 
 namespace {
-
-// x' = u: H affine in u, switching function H_u = λ.
-struct Integrator {
-  int num_states() const { return 1; }
-  int num_controls() const { return 1; }
-  template <class T>
-  void dynamics(const T&, const Vec<T>&, const Vec<T>& u, const Vec<T>&, Vec<T>& dx) const {
-    dx(0) = u(0);
-  }
-};
 
 // x1' = x2, x2' = u, L = ½ x1²: the classic problem with a singular arc.
 struct SingularDoubleIntegrator {
@@ -34,20 +25,6 @@ struct SingularDoubleIntegrator {
   template <class T>
   T running_cost(const T&, const Vec<T>& x, const Vec<T>&, const Vec<T>&) const {
     return 0.5 * x(0) * x(0);
-  }
-};
-
-// x' = u, L = ½ u²: regular, H_uu = 1 (physical).
-struct Energy {
-  int num_states() const { return 1; }
-  int num_controls() const { return 1; }
-  template <class T>
-  void dynamics(const T&, const Vec<T>&, const Vec<T>& u, const Vec<T>&, Vec<T>& dx) const {
-    dx(0) = u(0);
-  }
-  template <class T>
-  T running_cost(const T&, const Vec<T>&, const Vec<T>& u, const Vec<T>&) const {
-    return 0.5 * u(0) * u(0);
   }
 };
 
@@ -99,7 +76,7 @@ constexpr double kDt = 0.005;
 TEST_CASE("arcs: bang–bang with one switch, at the zero of the switching function",
           "[arcs]") {
   // Scaled problem (T = 2, D = 4, J = 0.5): H̃_u = λ T / J, the sign of λ.
-  const OcpProblem ocp = problem(Integrator{}, 0.0, 3.5, 0.2, 2.0, 0.5, 4.0);
+  const OcpProblem ocp = problem(testing::Integrator{}, 0.0, 3.5, 0.2, 2.0, 0.5, 4.0);
   const double ts = 0.1234;
   Eigen::VectorXd u(41);
   Eigen::MatrixXd lambda(1, 41);
@@ -198,7 +175,7 @@ TEST_CASE("arcs: bang–singular–bang, with and without ringing on the singula
 
 TEST_CASE("arcs: regular interior controls", "[arcs]") {
   SECTION("a smooth interior control is one regular arc") {
-    const OcpProblem ocp = problem(Energy{}, -1.0, 1.0, 1.0, 2.0, 0.5);
+    const OcpProblem ocp = problem(testing::EnergyIntegrator{}, -1.0, 1.0, 1.0, 2.0, 0.5);
     const Eigen::VectorXd t = Eigen::VectorXd::LinSpaced(51, 0.0, 1.0);
     Eigen::VectorXd u(51);
     for (int j = 0; j < 51; ++j) u(j) = 0.5 * std::sin(2.0 * M_PI * t(j));
@@ -214,7 +191,7 @@ TEST_CASE("arcs: regular interior controls", "[arcs]") {
     CHECK(c.description == "interior [0, 1]");
   }
   SECTION("a regular control reaching its bound: the junction by extrapolation") {
-    const OcpProblem ocp = problem(Energy{}, -1.0, 1.0, 1.0);
+    const OcpProblem ocp = problem(testing::EnergyIntegrator{}, -1.0, 1.0, 1.0);
     const Eigen::VectorXd t = Eigen::VectorXd::LinSpaced(11, 0.0, 1.0);
     Eigen::VectorXd u(11);
     for (int j = 0; j < 11; ++j) u(j) = std::min(1.5 * t(j), 1.0);
@@ -228,7 +205,7 @@ TEST_CASE("arcs: regular interior controls", "[arcs]") {
 }
 
 TEST_CASE("arcs: a trajectory that does not fit the problem is refused", "[arcs]") {
-  const OcpProblem ocp = problem(Energy{}, -1.0, 1.0, 1.0);
+  const OcpProblem ocp = problem(testing::EnergyIntegrator{}, -1.0, 1.0, 1.0);
   OcpTrajectory tr = one_phase(Eigen::Vector3d(0.0, 0.5, 1.0), Eigen::Vector3d(0, 0, 0), 1,
                                Eigen::MatrixXd());
   tr.phases[0].u.resize(2, 3);

@@ -7,20 +7,11 @@
 
 #include "libopt/derivative_check.h"
 #include "libopt/indirect.h"
+#include "scalar_phases.h"
 
 using namespace libopt;
 
 namespace {
-
-// x' = u: H̃ = λ̃ (T/D) u, affine in u.
-struct Integrator {
-  int num_states() const { return 1; }
-  int num_controls() const { return 1; }
-  template <class T>
-  void dynamics(const T&, const Vec<T>&, const Vec<T>& u, const Vec<T>&, Vec<T>& dx) const {
-    dx(0) = u(0);
-  }
-};
 
 // x' = u, L = ½ w (u − c)²: u* = c − λ/w (physical λ).
 struct Quadratic {
@@ -114,7 +105,7 @@ Eigen::VectorXd vec(std::initializer_list<double> v) {
 
 TEST_CASE("control solve: an affine Hamiltonian puts the control on the bound the switching function picks",
           "[control]") {
-  const IndirectMpbvp bvp(one_phase(Integrator{}, box1(0.0, 3.5)));
+  const IndirectMpbvp bvp(one_phase(testing::Integrator{}, box1(0.0, 3.5)));
   const Eigen::VectorXd x = vec({0.2});
   SECTION("H_u > 0: lower bound") {
     const ControlSolution c = bvp.solve_control(0, 0.3, x, vec({0.01}));
@@ -148,7 +139,7 @@ TEST_CASE("control solve: a Hamiltonian independent of a control is reported, no
           "[control]") {
   const Eigen::VectorXd x = vec({0.2}), zero = vec({0.0});
   SECTION("bounded control") {
-    const IndirectMpbvp bvp(one_phase(Integrator{}, box1(0.0, 3.5)));
+    const IndirectMpbvp bvp(one_phase(testing::Integrator{}, box1(0.0, 3.5)));
     const ControlSolution c = bvp.solve_control(0, 0.3, x, zero);
     CHECK_FALSE(c.ok);
     CHECK(c.status == ControlStatus::kIndependent);
@@ -165,7 +156,7 @@ TEST_CASE("control solve: a Hamiltonian independent of a control is reported, no
     CHECK_THAT(error, Catch::Contains("does not depend on control"));
   }
   SECTION("unbounded control") {
-    const IndirectMpbvp bvp(one_phase(Integrator{}));
+    const IndirectMpbvp bvp(one_phase(testing::Integrator{}));
     const ControlSolution c = bvp.solve_control(0, 0.3, x, zero);
     CHECK(c.status == ControlStatus::kIndependent);
     CHECK_THAT(c.error, Catch::Contains("u +/- max(1, |u|)"));
@@ -175,7 +166,7 @@ TEST_CASE("control solve: a Hamiltonian independent of a control is reported, no
 
 TEST_CASE("control solve: an affine Hamiltonian in an unbounded control has no minimum",
           "[control]") {
-  const IndirectMpbvp bvp(one_phase(Integrator{}));
+  const IndirectMpbvp bvp(one_phase(testing::Integrator{}));
   const ControlSolution c = bvp.solve_control(0, 0.3, vec({0.2}), vec({0.5}));
   CHECK_FALSE(c.ok);
   CHECK(c.status == ControlStatus::kUnbounded);
@@ -242,7 +233,7 @@ TEST_CASE("control solve: a bang control coupled to a regular one", "[control]")
 TEST_CASE("control solve: du*/d(x, lambda) is zero on bang controls, the implicit-function one on regular ones",
           "[control]") {
   SECTION("single bang control") {
-    const IndirectMpbvp bvp(one_phase(Integrator{}, box1(0.0, 3.5)));
+    const IndirectMpbvp bvp(one_phase(testing::Integrator{}, box1(0.0, 3.5)));
     MpbvpSolution at;
     at.phases.push_back({vec({0.0, 0.5, 1.0}), Eigen::MatrixXd(2, 3)});
     at.phases[0].y << 0.0, 0.4, 0.9, 0.01, -0.02, 0.03;

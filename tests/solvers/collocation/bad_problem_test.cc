@@ -6,6 +6,7 @@
 #include "libopt/indirect.h"
 #include "libopt/solvers/collocation.h"
 #include "orbit_guess.h"
+#include "scalar_phases.h"
 
 using namespace libopt;
 
@@ -26,18 +27,6 @@ struct BreaksDown {
   }
 };
 
-struct Integrator {
-  int num_states() const { return 1; }
-  int num_controls() const { return 1; }
-  template <class T>
-  void dynamics(const T&, const Vec<T>&, const Vec<T>& u, const Vec<T>&, Vec<T>& dx) const {
-    dx(0) = u(0);
-  }
-  template <class T>
-  T running_cost(const T&, const Vec<T>&, const Vec<T>& u, const Vec<T>&) const {
-    return 0.5 * u(0) * u(0);
-  }
-};
 
 struct FixValues {
   std::vector<double> values;  // all imposed on the same state
@@ -77,7 +66,7 @@ TEST_CASE("NaN from the dynamics gives nan_detected naming where") {
 }
 
 TEST_CASE("contradictory boundary conditions fail with a status, not a crash") {
-  IndirectMpbvp bvp(problem<Integrator>({1.0, 2.0}));  // x(1) = 1 and x(1) = 2
+  IndirectMpbvp bvp(problem<testing::EnergyIntegrator>({1.0, 2.0}));  // x(1) = 1 and x(1) = 2
   const CollocationResult r = solve_collocation(bvp, guess(bvp, 1.5));
   INFO(r.summary.message);
   CHECK(r.summary.status != Status::kConverged);
@@ -87,7 +76,7 @@ TEST_CASE("contradictory boundary conditions fail with a status, not a crash") {
 }
 
 TEST_CASE("invalid collocation options and guesses give invalid_input with the reason") {
-  IndirectMpbvp bvp(problem<Integrator>({1.0}));
+  IndirectMpbvp bvp(problem<testing::EnergyIntegrator>({1.0}));
   CollocationOptions options;
   options.residual_tolerance = 0.0;
   CollocationResult r = solve_collocation(bvp, guess(bvp, 1.0), options);
@@ -106,7 +95,7 @@ TEST_CASE("invalid collocation options and guesses give invalid_input with the r
 }
 
 TEST_CASE("a solution the first mesh already resolves converges within a small mesh limit") {
-  IndirectMpbvp bvp(problem<Integrator>({1.0}));
+  IndirectMpbvp bvp(problem<testing::EnergyIntegrator>({1.0}));
   CollocationOptions options;
   options.residual_tolerance = 1e-12;
   options.max_mesh_points = 8;

@@ -24,21 +24,10 @@ namespace {
 
 // The double integrator with g = (x − l) / l ≤ 0 or, with `on_velocity`,
 // g = v − l ≤ 0.
-struct BoundedIntegrator {
+struct BoundedIntegrator : testing::DoubleIntegrator {
   double l = 1.0 / 9.0;
   bool on_velocity = false;
-  int num_states() const { return 2; }
-  int num_controls() const { return 1; }
   int num_path_constraints() const { return 1; }
-  template <class T>
-  void dynamics(const T&, const Vec<T>& x, const Vec<T>& u, const Vec<T>&, Vec<T>& dx) const {
-    dx(0) = x(1);
-    dx(1) = u(0);
-  }
-  template <class T>
-  T running_cost(const T&, const Vec<T>&, const Vec<T>& u, const Vec<T>&) const {
-    return 0.5 * u(0) * u(0);
-  }
   template <class T>
   void path_constraints(const T&, const Vec<T>& x, const Vec<T>&, const Vec<T>&, Vec<T>& g) const {
     g(0) = on_velocity ? x(1) - l : (x(0) - l) / l;
@@ -58,7 +47,7 @@ struct Ends {
 
 OcpProblem bryson_denham(double l, bool on_velocity = false) {
   OcpProblem ocp;
-  ocp.add_phase(make_phase(BoundedIntegrator{l, on_velocity}), {});
+  ocp.add_phase(make_phase(BoundedIntegrator{{}, l, on_velocity}), {});
   ocp.set_event(0, make_event(Ends{1.0}), EventTime::fixed(0.0));
   ocp.set_event(1, make_event(Ends{-1.0}), EventTime::fixed(1.0));
   return ocp;
