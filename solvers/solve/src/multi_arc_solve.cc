@@ -205,12 +205,16 @@ MultiArcResult solve_multi_arc(const OcpProblem& problem, const std::vector<ArcP
         r.direct.ringing = true;
         r.direct.ringing_amplitude = std::max(r.direct.ringing_amplitude, ca.ringing_amplitude);
       }
-    } catch (const std::invalid_argument&) {
+    } catch (const std::invalid_argument& e) {
+      // Detection needs what verification already checked; say so rather
+      // than report "no ringing" unexamined.
+      r.direct.remarks += std::string(r.direct.remarks.empty() ? "" : "; ") + "ringing not examined: " + e.what();
     }
     if (singular && !collapsed) {
       std::string& m = r.direct.remarks;
       if (solved_weight > 0.0)
-        m = "singular arcs regularised (control-rate weight continued to " + sci(solved_weight) + ")";
+        m += std::string(m.empty() ? "" : "; ") + "singular arcs regularised (control-rate weight continued to " +
+             sci(solved_weight) + ")";
       if (r.direct.ringing)
         m += std::string(m.empty() ? "" : "; ") + "the direct singular control rings (amplitude " +
              sci(r.direct.ringing_amplitude) + ")" +
