@@ -19,6 +19,7 @@ endif()
 libopt_add_module(solve
   SOURCES src/solve.cc src/solve_report.cc src/default_guess.cc src/verify.cc src/control_history.cc
           src/event_jump.cc src/indirect_steps.cc src/solve_json.cc src/parameter_analysis.cc src/ipopt_lock.cc
+          src/reachability.cc
   PUBLIC_LIBS ${_solve_libs}
   PRIVATE_LIBS nlohmann_json::nlohmann_json)
 target_compile_definitions(libopt_solve PRIVATE ${_solve_defs})

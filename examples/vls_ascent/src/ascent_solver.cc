@@ -7,6 +7,7 @@
 #include <sstream>
 
 #include "libopt/problems/vls/guess.h"
+#include "libopt/reachability.h"
 #include "libopt/relaxation.h"
 #include "libopt/solve.h"
 #include "solve_options.h"
@@ -57,8 +58,10 @@ libopt::SolveOptions solve_options(const SolveOptions& o) {
     // re-simulation of the control judges the accuracy. An infeasible cap
     // ends at Ipopt's infeasibility exit (no quasi-Newton retry) within a
     // bounded budget; the minimum-violation solve is the evidence.
-    s.direct.nodes = 41;
-    s.direct.mesh_refinement = false;
+    s.direct.nodes = o.capped_nodes;
+    s.direct.mesh_refinement = o.capped_mesh_refinement;
+    s.direct.control_smoothing = o.capped_control_smoothing;
+    s.direct.state_constraints_at_nodes = o.capped_at_nodes;
     s.direct.retry_infeasible = false;
     s.direct.max_iterations = std::min(o.direct_max_iterations, kCappedIterations);
   }
@@ -176,27 +179,19 @@ Configuration with_last_flow(const Configuration& c, double s) {
   return out;
 }
 
-// The closest reachable final state: the minimum-violation form of the
-// problem (the orbit-insertion conditions on r, u, v move into the cost as
-// a least-squares penalty in their scaled units, libopt/relaxation.h),
+// The closest reachable final state (libopt::closest_reachable: the
+// orbit-insertion conditions on r, u, v as a scaled least-squares penalty,
 // solved by direct transcription, which enforces every stage's propellant
-// bound. The objective keeps a small weight so that the closest point's
-// control is unique; it moves the closest point by far less than the miss.
-constexpr double kMissObjectiveWeight = 1e-4;
-
+// bound), from the cold-start guess.
 void closest_reachable_state(const Configuration& c, const SolveOptions& o, Reachability& reach,
                              AscentResult* out) {
   const OcpProblem ocp = vls::make_problem(c, o.problem);
-  const OcpProblem relaxed = relax_event_constraints(ocp, ocp.num_events() - 1, {}, kMissObjectiveWeight);
-  libopt::SolveOptions s = solve_options(o);
-  s.method = SolveMethod::kDirect;
-  s.verify.check_resimulation = false;  // the closest point, not its accuracy, is the evidence
-  Guess guess = vls::cold_start_guess(c, relaxed, o.guess_nodes);
-  const libopt::SolveResult d = libopt::solve(relaxed, s, &guess);
+  const Guess guess = vls::cold_start_guess(c, ocp, o.guess_nodes);
+  const libopt::Reachability closest = closest_reachable(ocp, ocp.num_events() - 1, solve_options(o), &guess);
+  const libopt::SolveResult& d = closest.closest;
   count(d, out);
-  const SolveStep& step = d.steps.empty() ? SolveStep{} : d.steps.front();
-  reach.closest_status = d.trajectory.phases.empty() ? d.status : step.status;
-  reach.closest_message = d.trajectory.phases.empty() ? d.message : step.message;
+  reach.closest_status = closest.status;
+  reach.closest_message = closest.message;
   if (reach.closest_status != Status::kConverged) return;
   const Eigen::MatrixXd& x = d.trajectory.phases.back().x;
   const Eigen::Index j = x.cols() - 1;
@@ -206,9 +201,9 @@ void closest_reachable_state(const Configuration& c, const SolveOptions& o, Reac
   reach.closest_u_mps = x(2, j);
   reach.closest_v_mps = x(3, j);
   reach.closest_mass_kg = x(4, j);
-  reach.miss_r_m = x(0, j) - c.mission.target_radius_m;
-  reach.miss_u_mps = x(2, j);
-  reach.miss_v_mps = x(3, j) - std::sqrt(c.environment.mu / c.mission.target_radius_m);
+  reach.miss_r_m = closest.miss(0);
+  reach.miss_u_mps = closest.miss(1);
+  reach.miss_v_mps = closest.miss(2);
 }
 
 // No optimum for the vehicle as given: walk the last stage's mass flow in
@@ -299,7 +294,7 @@ void minimum_peak_dynamic_pressure(const Configuration& c, const SolveOptions& o
   s.direct.mesh_refinement = false;
   s.direct.nodes = 21;  // the peak to a few per cent is the evidence, not the trajectory
   const Guess guess = vls::cold_start_guess(c, relaxed, o.guess_nodes);
-  say(o, "dynamic-pressure cap not met; minimum-violation solve for the smallest achievable peak");
+  say(o, "dynamic-pressure cap: minimum-violation solve for the smallest achievable peak");
   const libopt::SolveResult r = libopt::solve(relaxed, s, &guess);
   count(r, out);
   const SolveStep step = r.steps.empty() ? SolveStep{} : r.steps.front();
@@ -335,23 +330,28 @@ bool cap_not_met(const SolveOptions& o, const libopt::SolveResult& r) {
          first.status != Status::kInvalidInput && first.status != Status::kUserAbort;
 }
 
-// The requested method's solve of `c`, as an AscentResult.
+// The requested method's solve of `c`, as an AscentResult. A dynamic-
+// pressure cap is checked first: the smallest achievable peak takes
+// seconds, while the capped solve of a cap the vehicle cannot fly spends
+// its whole iteration budget before it gives up.
 AscentResult solve_as_requested(const Configuration& c, const SolveOptions& o, AscentResult result) {
+  if (o.problem.max_dynamic_pressure_pa > 0) {
+    minimum_peak_dynamic_pressure(c, o, &result);
+    if (result.cap.infeasible) {
+      result.status = Status::kInfeasible;
+      result.strategy = "minimum-violation solve (smallest achievable peak dynamic pressure)";
+      result.message = "dynamic-pressure cap infeasible: " + result.cap.evidence;
+      return result;
+    }
+  }
   const OcpProblem problem = vls::make_problem(c, o.problem);
   const libopt::SolveOptions s = solve_options(o);
   const Guess guess = vls::cold_start_guess(c, problem, o.guess_nodes);
   const libopt::SolveResult r = libopt::solve(problem, s, &guess);
   count(r, &result);
-  result.strategy = strategy_of(r);
+  result.strategy = (result.cap.checked ? "minimum-violation solve (the cap can be flown), then " : "") +
+                    strategy_of(r);
   if (cap_not_met(o, r)) {
-    minimum_peak_dynamic_pressure(c, o, &result);
-    result.strategy += ", then the minimum-violation solve";
-    if (result.cap.infeasible) {
-      result.status = Status::kInfeasible;
-      result.message = "dynamic-pressure cap infeasible: " + result.cap.evidence;
-      result.trajectory = {};
-      return result;
-    }
     const std::string note = result.cap.status == Status::kConverged
                                  ? fmt(" (the minimum-violation solve finds a peak of %.0f Pa within the cap)",
                                        result.cap.min_peak_pa)

@@ -10,10 +10,10 @@
 //     its handoff to collocation;
 //  3. the VLS checks beside libopt::verify's: last-stage propellant, peak
 //     dynamic pressure (nodes and dense re-simulation);
-//  4. a dynamic-pressure cap the direct solve cannot meet (Ipopt ends
-//     infeasible or within its iteration budget): a minimum-violation
-//     solve gives the smallest peak q the vehicle can fly; above the cap
-//     the status is kInfeasible (exit 3) with that evidence;
+//  4. a dynamic-pressure cap is checked before the capped solve: a
+//     minimum-violation solve (seconds) gives the smallest peak q the
+//     vehicle can fly; above the cap the status is kInfeasible (exit 3)
+//     with that evidence, and the capped solve is not attempted;
 //  5. when the optimum burns more last-stage propellant than the vehicle
 //     has (or there is none), the target is unreachable: the evidence is
 //     the Δv budget, the propellant the minimum-propellant trajectory needs
@@ -44,6 +44,13 @@ struct SolveOptions {
   // a sweep caps it so that an unreachable point fails in seconds (the
   // minimum-violation solve then gives the evidence).
   int direct_max_iterations = 3000;
+  // With a dynamic-pressure cap (direct path): DirectOptions::
+  // control_smoothing, the cap at the mesh nodes only
+  // (state_constraints_at_nodes), mesh refinement, and the first mesh.
+  double capped_control_smoothing = 0.0;
+  bool capped_at_nodes = false;
+  bool capped_mesh_refinement = false;
+  int capped_nodes = 41;
   libopt::vls::AscentOptions problem;
   // Progress lines (continuation steps, stages of the strategy).
   std::function<void(const std::string&)> progress;

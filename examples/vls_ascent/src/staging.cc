@@ -5,6 +5,7 @@
 #include <cstdio>
 
 #include "libopt/parameter_analysis.h"
+#include "libopt/reachability.h"
 #include "libopt/problems/vls/ascent.h"
 #include "solve_options.h"
 
@@ -68,6 +69,54 @@ Guess drop_phase(const Guess& g, int phase) {
 
 std::vector<double> free_values(const SolveResult& r) {
   return std::vector<double>(r.free_parameters.data(), r.free_parameters.data() + r.free_parameters.size());
+}
+
+
+// Flies the idealised design `flown` (its split fixed), from the nominal
+// optimum's states and controls: the direct ascent; without a verified
+// one, the closest reachable state decides between "unreachable" (the
+// evidence) and a second ascent from the closest trajectory.
+void fly_idealised(const OcpProblem& flown, const OcpTrajectory& nominal, const libopt::SolveOptions& direct,
+                   double dry, StagingResult* out) {
+  const Guess g = without_costates(to_guess(flown, nominal));
+  // Capped like a sweep's warm solve: an unreachable design fails in
+  // seconds instead of running Ipopt's restoration for minutes.
+  libopt::SolveOptions capped = direct;
+  capped.direct.max_iterations = 300;
+  SolveResult r = libopt::solve(flown, capped, &g);
+  if (!r.verified) {
+    const libopt::Reachability c = closest_reachable(flown, flown.num_events() - 1, capped, &g);
+    out->idealised_closest_solved = c.status == Status::kConverged;
+    if (out->idealised_closest_solved) {
+      const Eigen::MatrixXd& x = c.closest.trajectory.phases.back().x;
+      out->idealised_miss_r_m = c.miss(0);
+      out->idealised_miss_u_mps = c.miss(1);
+      out->idealised_miss_v_mps = c.miss(2);
+      out->idealised_closest_mass_kg = x(4, x.cols() - 1);
+      out->idealised_closest_time_s = c.closest.trajectory.event_times.tail(1)(0);
+    }
+    if (out->idealised_closest_solved && !c.reachable) {
+      out->idealised_flown_status = Status::kUnreachable;
+      out->idealised_flown_message =
+          fmt("orbit unreachable: the closest reachable state (minimum-violation solve, direct) misses it by "
+              "%.0f m in radius, ", c.miss(0)) +
+          fmt("%.1f m/s radially and %.1f m/s in horizontal speed", c.miss(1), c.miss(2)) +
+          fmt(", with %.1f kg left at t = %.1f s", out->idealised_closest_mass_kg, out->idealised_closest_time_s) +
+          " (the direct ascent: " + r.message + ")";
+      return;
+    }
+    if (!out->idealised_closest_solved) {
+      out->idealised_flown_status = r.status;
+      out->idealised_flown_message = r.message + "; minimum-violation solve: " + c.message;
+      return;
+    }
+    const Guess from_closest = without_costates(to_guess(flown, c.closest.trajectory));
+    r = libopt::solve(flown, capped, &from_closest);
+  }
+  out->idealised_flown_verified = r.verified;
+  out->idealised_flown_status = r.status;
+  out->idealised_flown_message = r.message;
+  if (r.verified) out->idealised_flown_margin_kg = final_mass(r.trajectory) - dry;
 }
 
 }  // namespace
@@ -161,18 +210,14 @@ StagingResult optimise_staging(const Configuration& config, const SolveOptions& 
   out.nominal_delta_v_mps = flown_delta_v(config, nominal.trajectory);
   out.idealised = idealised_staging(config, out.nominal_delta_v_mps, ao.staging_bound_fraction);
   if (out.idealised.status == Status::kConverged) {
-    const OcpProblem flown = fixed_at(free, out.idealised.propellant_kg);
-    const Guess g = without_costates(to_guess(flown, nominal.trajectory));
-    // Capped like a sweep's warm solve: an unreachable design fails in
-    // seconds instead of running Ipopt's restoration for minutes.
-    libopt::SolveOptions capped = direct_options;
-    capped.direct.max_iterations = 300;
     t = std::chrono::steady_clock::now();
-    const SolveResult r = libopt::solve(flown, capped, &g);
+    // Flown above the ground: an unflyable design's closest reachable state
+    // would otherwise lie below the surface.
+    vls::AscentOptions above_ground = ao;
+    above_ground.minimum_altitude_m = 0.0;
+    fly_idealised(fixed_at(vls::make_problem(config, above_ground), out.idealised.propellant_kg), nominal.trajectory,
+                  direct_options, dry, &out);
     out.idealised_flown_wall_time_s = since(t);
-    out.idealised_flown_verified = r.verified;
-    out.idealised_flown_message = r.message;
-    if (r.verified) out.idealised_flown_margin_kg = final_mass(r.trajectory) - dry;
   }
 
   // 5. The margin along p(s) = p_nominal + s (p* − p_nominal), direct, warm.

@@ -11,7 +11,9 @@
 //  3. ∂margin/∂p_k from the costates (libopt::parameter_gradient) at the
 //     nominal and the optimal designs;
 //  4. the idealised (rocket-equation) design at the nominal trajectory's
-//     ideal Δv, and its margin when flown by the trajectory optimiser;
+//     ideal Δv, and its margin when flown by the trajectory optimiser; when
+//     no feasible ascent is found, the closest reachable state
+//     (libopt::closest_reachable) says whether the orbit is out of reach;
 //  5. the margin along the straight path from nominal to optimal split.
 #include <string>
 #include <vector>
@@ -49,6 +51,14 @@ struct StagingResult {
   double idealised_flown_margin_kg = 0.0;   // when verified
   bool idealised_flown_verified = false;
   std::string idealised_flown_message;      // the flown solve's (why, when it failed)
+  // kConverged (verified ascent), kUnreachable (the closest reachable
+  // state misses the orbit: the miss below), or the solves' failure.
+  libopt::Status idealised_flown_status = libopt::Status::kSolverFailure;
+  bool idealised_closest_solved = false;    // the minimum-violation solve ran and converged
+  // Its miss of the orbit: radius (m), radial and tangential speed (m/s);
+  // final mass and time of the closest trajectory.
+  double idealised_miss_r_m = 0.0, idealised_miss_u_mps = 0.0, idealised_miss_v_mps = 0.0;
+  double idealised_closest_mass_kg = 0.0, idealised_closest_time_s = 0.0;
   double idealised_flown_wall_time_s = 0.0;
   std::vector<StagingPathPoint> path;
   libopt::SolveResult direct, indirect;

@@ -38,7 +38,15 @@ nlohmann::json staging_json(const StagingResult& r) {
             {"idealised_status", to_string(r.idealised.status)},
             {"idealised_flown_margin_kg", r.idealised_flown_verified ? json(r.idealised_flown_margin_kg) : json(nullptr)},
             {"idealised_flown_verified", r.idealised_flown_verified},
+            {"idealised_flown_status", to_string(r.idealised_flown_status)},
             {"idealised_flown_message", r.idealised_flown_message},
+            {"idealised_closest", r.idealised_closest_solved
+                                      ? json{{"miss_radius_m", r.idealised_miss_r_m},
+                                             {"miss_radial_velocity_mps", r.idealised_miss_u_mps},
+                                             {"miss_horizontal_velocity_mps", r.idealised_miss_v_mps},
+                                             {"final_mass_kg", r.idealised_closest_mass_kg},
+                                             {"final_time_s", r.idealised_closest_time_s}}
+                                      : json(nullptr)},
             {"idealised_flown_wall_time_s", r.idealised_flown_wall_time_s},
             {"path", paths},
             {"direct_wall_time_s", r.direct_wall_time_s},
@@ -105,7 +113,8 @@ std::string staging_report(const StagingResult& r) {
     std::snprintf(line, sizeof line, "flown %.2f kg\n", r.idealised_flown_margin_kg);
     s << line;
   } else {
-    s << "flown: no verified ascent (" << r.idealised_flown_message << ")\n";
+    s << "flown: " << (r.idealised_flown_status == Status::kUnreachable ? "" : "no verified ascent: ")
+      << r.idealised_flown_message << "\n";
   }
   std::snprintf(line, sizeof line, "  wall time: direct %.2f s, indirect %.2f s, all staging %.2f s\n",
                 r.direct_wall_time_s, r.indirect_wall_time_s, r.wall_time_s);

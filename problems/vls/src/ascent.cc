@@ -1,5 +1,6 @@
 #include "libopt/problems/vls/ascent.h"
 
+#include <cmath>
 #include <limits>
 #include <stdexcept>
 
@@ -20,6 +21,8 @@ PhaseLayout phase_layout(const Configuration& c) {
 
 OcpProblem make_problem(const Configuration& c, const AscentOptions& options) {
   validate(c);
+  if (std::isnan(options.minimum_altitude_m) || options.minimum_altitude_m == std::numeric_limits<double>::infinity())
+    throw std::invalid_argument("minimum_altitude_m must be finite (or -infinity for no bound)");
   const PhaseLayout layout = phase_layout(c);
   const bool min_time = c.mission.objective == Objective::kMinimumTime;
   const std::vector<double> burnout = burnout_masses(c);
@@ -82,6 +85,10 @@ OcpProblem make_problem(const Configuration& c, const AscentOptions& options) {
       }
       po.control_names = {"beta"};
       po.angle_controls = {true};
+    }
+    if (k > 0 && options.minimum_altitude_m > -std::numeric_limits<double>::infinity()) {
+      if (po.state_lower.size() == 0) po.state_lower = Eigen::VectorXd::Constant(5, -std::numeric_limits<double>::infinity());
+      po.state_lower(0) = c.environment.earth_radius_m + options.minimum_altitude_m;
     }
     ocp.add_phase(make_phase(phase), po);
   }

@@ -32,6 +32,14 @@ TEST_CASE("vls-4stage free staging: direct and indirect agree, conditions verifi
                      << ", coast " << r.coast_s << " s, wall " << r.direct_wall_time_s << " / "
                      << r.indirect_wall_time_s << " s");
   CHECK(std::abs(r.final_mass_indirect_kg - r.final_mass_direct_kg) <= 1e-5 * r.final_mass_indirect_kg);
+  // The rocket-equation design cannot be flown: the closest reachable state
+  // (measured: on the ground at stage-3 burnout, 6093.5 m/s short in
+  // horizontal speed, stage 4 unburnt) is the evidence.
+  CHECK(r.idealised.margin_kg == Approx(1007.747).epsilon(1e-5));
+  CHECK(r.idealised_flown_status == Status::kUnreachable);
+  REQUIRE(r.idealised_closest_solved);
+  CHECK(r.idealised_miss_v_mps == Approx(-6093.5).epsilon(1e-3));
+  CHECK(r.idealised_closest_mass_kg == Approx(20993.6).epsilon(1e-5));
   for (int j = 0; j < 3; ++j)
     CHECK(std::abs(r.indirect.free_parameters(j) - r.direct.free_parameters(j)) <=
           1e-4 * r.indirect.free_parameters(j));

@@ -55,9 +55,9 @@ TEST_CASE("vls_ascent: the nominal vehicle exits 3 with the evidence in the summ
   fs::remove_all(out);
 }
 
-// About 2 minutes on the shared 2-core machine under load (630 Ipopt
-// iterations over the capped solve and the minimum-violation solve).
-TEST_CASE("vls_ascent: a 1 Pa dynamic-pressure cap exits 3 with the smallest achievable peak", "[.][slow]") {
+// The cap is checked before the capped solve: the minimum-violation solve
+// alone, 12 s (Release, idle machine).
+TEST_CASE("vls_ascent: a 1 Pa dynamic-pressure cap exits 3 with the smallest achievable peak") {
   const fs::path out = scratch("q1");
   const fs::path config = fs::temp_directory_path() / "libopt_vls_q1.toml";
   std::ofstream(config) << "[solver]\nmethod = \"direct\"\n[mission]\nmax_dynamic_pressure_pa = 1.0\n";
@@ -68,8 +68,8 @@ TEST_CASE("vls_ascent: a 1 Pa dynamic-pressure cap exits 3 with the smallest ach
   CHECK(s.at("status") == "infeasible");
   const auto& f = s.at("infeasible");
   CHECK(f.at("status") == "converged");
-  // Measured 23.1 kPa (41-node capped solve, 21-node minimum-violation solve).
-  CHECK(f.at("min_peak_dynamic_pressure_pa").get<double>() == Approx(23095.0).epsilon(0.05));
+  // Measured 23231 Pa (21-node minimum-violation solve from the cold start).
+  CHECK(f.at("min_peak_dynamic_pressure_pa").get<double>() == Approx(23231.0).epsilon(1e-3));
   fs::remove_all(out);
 }
 

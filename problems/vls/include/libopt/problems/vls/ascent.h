@@ -10,6 +10,7 @@
 //   enforces it, the indirect path's solutions are checked against it).
 //   Objective: minimum time (L = 1) or maximum final mass (φ = −m(t_f)).
 #include <cmath>
+#include <limits>
 #include <vector>
 
 #include <Eigen/Core>
@@ -211,6 +212,11 @@ struct AscentOptions {
   // m_0 − reference_dry_mass − Σ (1 + ε_i) p_i.
   bool free_staging = false;
   double staging_bound_fraction = 0.4;
+  // Direct path: r ≥ earth_radius + minimum_altitude_m in every phase after
+  // the first (a state bound; the first phase starts on the pad). −∞: none.
+  // Without it a minimum-violation solve of an unflyable vehicle may end
+  // below the surface.
+  double minimum_altitude_m = -std::numeric_limits<double>::infinity();
 };
 
 // Phase layout of a configuration.
