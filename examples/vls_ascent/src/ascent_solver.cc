@@ -58,10 +58,8 @@ libopt::SolveOptions solve_options(const SolveOptions& o) {
     // re-simulation of the control judges the accuracy. An infeasible cap
     // ends at Ipopt's infeasibility exit (no quasi-Newton retry) within a
     // bounded budget; the minimum-violation solve is the evidence.
-    s.direct.nodes = o.capped_nodes;
-    s.direct.mesh_refinement = o.capped_mesh_refinement;
-    s.direct.control_smoothing = o.capped_control_smoothing;
-    s.direct.state_constraints_at_nodes = o.capped_at_nodes;
+    s.direct.nodes = 41;
+    s.direct.mesh_refinement = false;
     s.direct.retry_infeasible = false;
     s.direct.max_iterations = std::min(o.direct_max_iterations, kCappedIterations);
   }

@@ -44,13 +44,6 @@ struct SolveOptions {
   // a sweep caps it so that an unreachable point fails in seconds (the
   // minimum-violation solve then gives the evidence).
   int direct_max_iterations = 3000;
-  // With a dynamic-pressure cap (direct path): DirectOptions::
-  // control_smoothing, the cap at the mesh nodes only
-  // (state_constraints_at_nodes), mesh refinement, and the first mesh.
-  double capped_control_smoothing = 0.0;
-  bool capped_at_nodes = false;
-  bool capped_mesh_refinement = false;
-  int capped_nodes = 41;
   libopt::vls::AscentOptions problem;
   // Progress lines (continuation steps, stages of the strategy).
   std::function<void(const std::string&)> progress;

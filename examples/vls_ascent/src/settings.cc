@@ -75,10 +75,6 @@ Settings read_settings(driver::Config& file, const std::string& cli_config_name,
   file.read("solver.guess_nodes", s.solve.guess_nodes, 3, 1000);
   file.read("solver.segments", s.solve.shooting_segments, 1, 1000);
   file.read("solver.threads", s.solve.threads, 0, 256);
-  file.read("solver.capped_control_smoothing", s.solve.capped_control_smoothing, 0.0, 1e6);
-  file.read("solver.capped_at_nodes", s.solve.capped_at_nodes);
-  file.read("solver.capped_mesh_refinement", s.solve.capped_mesh_refinement);
-  file.read("solver.capped_nodes", s.solve.capped_nodes, 5, 2000);
   if (!cli_method.empty()) s.solve.method = cli_method;
   if (cli_threads >= 0) s.solve.threads = cli_threads;
 

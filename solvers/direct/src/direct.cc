@@ -44,8 +44,6 @@ bool DirectOptions::validate(std::string* why) const {
   if (!(std::isfinite(active_tolerance) && active_tolerance >= 0))
     return fail("active_tolerance must be non-negative");
   if (print_level < 0 || print_level > 12) return fail("print_level must be in 0..12");
-  if (!(std::isfinite(control_smoothing) && control_smoothing >= 0))
-    return fail("control_smoothing must be non-negative and finite");
   return true;
 }
 
@@ -206,7 +204,7 @@ void fill_result(const OcpProblem& problem, const Transcription& nlp, const Ipop
   result->nu_physical.resize(N + 1);
   for (int e = 0; e <= N; ++e)
     result->nu_physical[e] = J * nu[e].cwiseQuotient(problem.constraint_scale(e));
-  result->summary.objective = J * (run.objective - nlp.smoothing_term(x));  // without the smoothing term
+  result->summary.objective = J * run.objective;
   const int nq = nlp.num_free_parameters();
   const std::vector<int> free = problem.free_parameters();
   result->free_parameters.resize(nq);
@@ -281,14 +279,14 @@ DirectResult solve_direct(const OcpProblem& problem, const std::vector<StateGues
   Eigen::VectorXd x0;
   direct_internal::PathMask node_only;
   try {
-    nlp = std::make_unique<Transcription>(problem, mesh, direct_internal::PathMask{}, options.control_smoothing);
+    nlp = std::make_unique<Transcription>(problem, mesh);
     x0 = nlp->initial_point(guess);
     if (options.state_constraints_at_nodes) {
       // Decided once, on the first guess, so that every mesh has the same NLP.
       node_only = nlp->state_only_path_constraints(x0.data());
       for (const auto& phase : node_only)
         for (bool b : phase) sum.node_only_path_constraints += b;
-      if (sum.node_only_path_constraints > 0) nlp = std::make_unique<Transcription>(problem, mesh, node_only, options.control_smoothing);
+      if (sum.node_only_path_constraints > 0) nlp = std::make_unique<Transcription>(problem, mesh, node_only);
     }
   } catch (const std::invalid_argument& e) {
     return finish(Status::kInvalidInput, e.what());
@@ -373,7 +371,7 @@ DirectResult solve_direct(const OcpProblem& problem, const std::vector<StateGues
                                             " nodes, more than max_nodes = " +
                                             std::to_string(options.max_nodes));
     }
-    auto finer = std::make_unique<Transcription>(problem, next, node_only, options.control_smoothing);
+    auto finer = std::make_unique<Transcription>(problem, next, node_only);
     x0 = finer->interpolate_from(*nlp, run.x);
     warm = std::make_unique<direct_internal::WarmStart>(
         finer->interpolate_multipliers(*nlp, {run.lambda, run.z_lower, run.z_upper}));

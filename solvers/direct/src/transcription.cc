@@ -39,8 +39,8 @@ double unwrap_near(double angle, double reference) {
 }
 
 Transcription::Transcription(const OcpProblem& problem, std::vector<Eigen::VectorXd> node_tau,
-                             PathMask node_only, double control_smoothing)
-    : problem_(&problem), node_only_(std::move(node_only)), smoothing_(control_smoothing) {
+                             PathMask node_only)
+    : problem_(&problem), node_only_(std::move(node_only)) {
   const int N = problem.num_phases();
   if (static_cast<int>(node_tau.size()) != N)
     throw std::invalid_argument("transcription: one mesh per phase expected");
@@ -179,16 +179,6 @@ Transcription::Transcription(const OcpProblem& problem, std::vector<Eigen::Vecto
         for (size_t b = 0; b <= a; ++b) ph.hess_point[i].push_back(entry(loc[a], loc[b]));
     }
   }
-  if (smoothing_ > 0)
-    for (int k = 0; k < N; ++k) {
-      Phase& ph = phases_[k];
-      for (int j = 0; j + 1 < num_nodes(k); ++j)
-        for (int c = 0; c < ph.m; ++c) {
-          const int l = control_index(k, 2 * j) + c, m = control_index(k, 2 * j + 1) + c,
-                    r = control_index(k, 2 * j + 2) + c;
-          ph.hess_smooth.push_back({entry(l, l), entry(m, l), entry(m, m), entry(r, l), entry(r, m), entry(r, r)});
-        }
-    }
   hess_event_.resize(N + 1);
   for (int e = 0; e <= N; ++e) {
     const std::vector<int> loc = event_locals(e);
@@ -433,21 +423,8 @@ bool Transcription::objective(const double* x, Workspace* ws, double* f) const {
                 ws->points[k][2 * j + 2].L);
     }
   }
-  *f = J + smoothing_term(x);
-  return std::isfinite(*f);
-}
-
-double Transcription::smoothing_term(const double* x) const {
-  if (smoothing_ <= 0) return 0.0;
-  double S = 0.0;
-  for (int k = 0; k < num_phases(); ++k)
-    for (int j = 0; j + 1 < num_nodes(k); ++j)
-      for (int c = 0; c < phases_[k].m; ++c) {
-        const double r = x[control_index(k, 2 * j + 1) + c] -
-                         0.5 * (x[control_index(k, 2 * j) + c] + x[control_index(k, 2 * j + 2) + c]);
-        S += r * r;
-      }
-  return 0.5 * smoothing_ * S;
+  *f = J;
+  return std::isfinite(J);
 }
 
 bool Transcription::objective_gradient(const double* x, Workspace* ws, double* grad) const {
@@ -479,17 +456,6 @@ bool Transcription::objective_gradient(const double* x, Workspace* ws, double* g
         grad[param_var_[j]] += h * q * ev.dL(ph.nz + 1 + free_[j]);
     }
   }
-  if (smoothing_ > 0)
-    for (int k = 0; k < num_phases(); ++k)
-      for (int j = 0; j + 1 < num_nodes(k); ++j)
-        for (int c = 0; c < phases_[k].m; ++c) {
-          const int l = control_index(k, 2 * j) + c, m = control_index(k, 2 * j + 1) + c,
-                    r = control_index(k, 2 * j + 2) + c;
-          const double cr = smoothing_ * (x[m] - 0.5 * (x[l] + x[r]));
-          grad[m] += cr;
-          grad[l] -= 0.5 * cr;
-          grad[r] -= 0.5 * cr;
-        }
   return true;
 }
 
@@ -730,19 +696,6 @@ bool Transcription::hessian_values(const double* x, double obj_factor, const dou
       sc.local.noalias() = E.transpose() * sc.PsiE;
       scatter(ph.hess_point[i], sc.local);
     }
-  }
-  // Midpoint smoothing: obj_factor · c · a aᵀ, a = (−½, 1, −½) on (l, m, r).
-  if (smoothing_ > 0) {
-    const double c = obj_factor * smoothing_;
-    for (int k = 0; k < num_phases(); ++k)
-      for (const std::array<int, 6>& id : phases_[k].hess_smooth) {
-        values[id[0]] += 0.25 * c;   // (l, l)
-        values[id[1]] += -0.5 * c;   // (m, l)
-        values[id[2]] += c;          // (m, m)
-        values[id[3]] += 0.25 * c;   // (r, l)
-        values[id[4]] += -0.5 * c;   // (r, m)
-        values[id[5]] += 0.25 * c;   // (r, r)
-      }
   }
   // The rows |u_g|² − 1 = 0: 2ν on the diagonal of the grouped controls
   // (local index n + c of the point's block, see point_locals).

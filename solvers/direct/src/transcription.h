@@ -5,7 +5,6 @@
 // against finite differences. Const after construction: evaluations write
 // only to their outputs and to the caller-owned Workspace.
 
-#include <array>
 #include <string>
 #include <utility>
 #include <vector>
@@ -61,9 +60,8 @@ class Transcription {
  public:
   // `node_tau[k]`: increasing mesh nodes of phase k, from 0 to 1.
   // `node_only` (empty: none): path constraints enforced at the nodes only.
-  // `control_smoothing`: DirectOptions::control_smoothing (0: none).
   Transcription(const OcpProblem& problem, std::vector<Eigen::VectorXd> node_tau,
-                PathMask node_only = {}, double control_smoothing = 0.0);
+                PathMask node_only = {});
 
   int num_phases() const { return static_cast<int>(phases_.size()); }
   int num_variables() const { return nvar_; }
@@ -103,8 +101,6 @@ class Transcription {
   // Evaluations; false when a function is not finite.
   bool evaluate_first(const double* x, Workspace* ws) const;
   bool objective(const double* x, Workspace* ws, double* f) const;
-  // The midpoint-smoothing term of objective() (0 without smoothing).
-  double smoothing_term(const double* x) const;
   bool objective_gradient(const double* x, Workspace* ws, double* grad) const;
   bool constraints(const double* x, Workspace* ws, double* g) const;
   void jacobian_structure(int* rows, int* cols) const;
@@ -157,10 +153,6 @@ class Transcription {
     int jac_defect = 0, jac_path = 0, jac_unit = 0, jac_order = 0;  // first nonzero of each group
     std::vector<std::vector<int>> groups;  // unit-norm control groups
     std::vector<std::vector<int>> hess_point;  // per point: nonzero index per local pair
-    // Midpoint smoothing, per interval j and control c (index j·m + c): the
-    // nonzeros of (l,l), (m,l), (m,m), (r,l), (r,m), (r,r), l/m/r the
-    // control's left node, midpoint and right node.
-    std::vector<std::array<int, 6>> hess_smooth;
     Eigen::VectorXd lower, upper;  // of z = (x̃, u) per point
   };
   // "phase k (name) point i (node, tau = …, t = … s): dynamics not finite".
@@ -180,7 +172,6 @@ class Transcription {
 
   const OcpProblem* problem_;
   PathMask node_only_;
-  double smoothing_ = 0.0;
   std::vector<Phase> phases_;
   std::vector<ScaledEvent> events_;
   std::vector<int> time_var_, event_row_, jac_event_;

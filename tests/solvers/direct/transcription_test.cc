@@ -252,38 +252,6 @@ TEST_CASE("direct NLP derivatives match finite differences: orbit transfer, 5 no
   CHECK(c.hess < 1e-6);
 }
 
-TEST_CASE("direct NLP derivatives match finite differences: midpoint control smoothing") {
-  const OcpProblem ocp = testing::make_two_phase_jump_problem();
-  Eigen::VectorXd uneven(4);
-  uneven << 0.0, 0.2, 0.7, 1.0;
-  const std::vector<Eigen::VectorXd> mesh = {Eigen::VectorXd::LinSpaced(3, 0.0, 1.0), uneven};
-  const Transcription plain(ocp, mesh), smooth(ocp, mesh, {}, 2.5);
-  const Check c = check_derivatives(smooth, 2);
-  INFO("grad " << c.grad << " jac " << c.jac << " hess " << c.hess);
-  CHECK(c.grad < 1e-7);
-  CHECK(c.jac < 1e-7);
-  CHECK(c.hess < 1e-6);
-  // The term itself: ½ c Σ (u_mid − (u_left + u_right)/2)², on top of the plain objective.
-  Eigen::VectorXd x = smooth.initial_point(nullptr);
-  for (Eigen::Index i = 0; i < x.size(); ++i) x(i) += 0.01 * static_cast<double>(i % 7);
-  double expected = 0.0;
-  for (int k = 0; k < smooth.num_phases(); ++k)
-    for (int j = 0; j + 1 < smooth.num_nodes(k); ++j)
-      for (int u = 0; u < ocp.num_controls(k); ++u) {
-        const double r = x(smooth.control_index(k, 2 * j + 1) + u) -
-                         0.5 * (x(smooth.control_index(k, 2 * j) + u) + x(smooth.control_index(k, 2 * j + 2) + u));
-        expected += 0.5 * 2.5 * r * r;
-      }
-  REQUIRE(expected > 0);
-  Workspace a, b;
-  double f_plain = 0.0, f_smooth = 0.0;
-  REQUIRE(plain.objective(x.data(), &a, &f_plain));
-  REQUIRE(smooth.objective(x.data(), &b, &f_smooth));
-  CHECK(f_smooth - f_plain == Approx(expected).epsilon(1e-12));
-  CHECK(smooth.smoothing_term(x.data()) == Approx(expected).epsilon(1e-14));
-  CHECK(plain.smoothing_term(x.data()) == 0.0);
-}
-
 TEST_CASE("direct NLP derivatives match finite differences: two phases, jump, free interface") {
   const OcpProblem ocp = testing::make_two_phase_jump_problem();
   Eigen::VectorXd uneven(4);

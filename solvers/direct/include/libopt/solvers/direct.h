@@ -86,14 +86,6 @@ struct DirectOptions {
   // the midpoints then go unchecked, and on the VLS q arc it does not stop
   // the ringing, see docs/vls-ascent.md).
   bool state_constraints_at_nodes = false;
-  // Weight c of the midpoint-smoothing term added to the NLP's (scaled)
-  // objective, ½ c Σ_intervals Σ_controls (u_mid − (u_left + u_right)/2)²
-  // (0: none). It removes the node/midpoint oscillation a first-order state
-  // constraint leaves in the controls on its arc (the mode is free in
-  // the NLP and re-simulates badly); on a smooth control the term is
-  // O(c h⁴ u_ττ²) and moves the optimum by as little. Reported objectives
-  // exclude it.
-  double control_smoothing = 0.0;
   // When the exact-Hessian solve of the first mesh ends infeasible, retry
   // with the limited-memory Hessian (a poor first guess can mislead
   // Newton). false: report kInfeasible at once (a caller that has its own
