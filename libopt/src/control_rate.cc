@@ -1,7 +1,9 @@
 // A control made a state driven by its rate (see control_rate.h).
 #include "libopt/control_rate.h"
 
+#include <algorithm>
 #include <cmath>
+#include <string>
 #include <stdexcept>
 #include <vector>
 
@@ -109,6 +111,123 @@ std::shared_ptr<const PhaseModel> make_control_rate_phase(std::shared_ptr<const 
   if (!(weight >= 0.0) || !std::isfinite(weight))
     throw std::invalid_argument("make_control_rate_phase: the weight must be finite and non-negative");
   return std::make_shared<ControlRatePhase>(std::move(base), control, weight);
+}
+
+PhaseOptions control_rate_options(PhaseOptions o, int n, int c) {
+  auto grow = [n](Eigen::VectorXd v, double fill, double last) {
+    if (v.size() == 0) v = Eigen::VectorXd::Constant(n, fill);
+    v.conservativeResize(n + 1);
+    v(n) = last;
+    return v;
+  };
+  const double lo = c < o.control_lower.size() ? o.control_lower(c) : -INFINITY;
+  const double hi = c < o.control_upper.size() ? o.control_upper(c) : INFINITY;
+  const double magnitude = std::max(std::abs(lo), std::abs(hi));
+  o.state_scale = grow(o.state_scale, 1.0, std::isfinite(magnitude) && magnitude > 0 ? magnitude : 1.0);
+  if (o.state_lower.size() || std::isfinite(lo)) o.state_lower = grow(o.state_lower, -INFINITY, lo);
+  if (o.state_upper.size() || std::isfinite(hi)) o.state_upper = grow(o.state_upper, INFINITY, hi);
+  if (c < o.control_lower.size()) o.control_lower(c) = -INFINITY;
+  if (c < o.control_upper.size()) o.control_upper(c) = INFINITY;
+  const std::string name = c < static_cast<int>(o.control_names.size()) ? o.control_names[c] : "u" + std::to_string(c);
+  if (!o.state_names.empty()) o.state_names.push_back(name);
+  if (c < static_cast<int>(o.control_names.size())) o.control_names[c] = "d" + name + "/dt";
+  // The rate is no angle even where the control was.
+  if (c < static_cast<int>(o.angle_controls.size())) o.angle_controls[c] = false;
+  return o;
+}
+
+namespace {
+
+void check_controls(const OcpProblem& problem, const std::vector<int>& control, const char* who) {
+  if (static_cast<int>(control.size()) != problem.num_phases())
+    throw std::invalid_argument(std::string(who) + ": one control index per phase expected (-1: none), got " +
+                                std::to_string(control.size()) + " for " + std::to_string(problem.num_phases()) +
+                                " phases");
+  for (int k = 0; k < problem.num_phases(); ++k)
+    if (control[k] >= problem.num_controls(k) || control[k] < -1)
+      throw std::invalid_argument(std::string(who) + ": phase " + std::to_string(k) + " has no control " +
+                                  std::to_string(control[k]));
+}
+
+}  // namespace
+
+OcpProblem with_control_rates(const OcpProblem& problem, const std::vector<int>& control, double weight) {
+  check_controls(problem, control, "with_control_rates");
+  OcpProblem out;
+  out.set_time_scale(problem.time_scale());
+  out.set_cost_scale(problem.cost_scale());
+  for (int i = 0; i < problem.num_parameters(); ++i) out.add_parameter(problem.parameter(i));
+  for (int i = 0; i < problem.num_parameters(); ++i) out.set_parameter_value(i, problem.parameters()(i));
+  for (int k = 0; k < problem.num_phases(); ++k) {
+    if (control[k] < 0) {
+      out.add_phase(problem.phase_model(k), problem.phase_options(k));
+      continue;
+    }
+    out.add_phase(make_control_rate_phase(problem.phase_model(k), control[k], weight),
+                  control_rate_options(problem.phase_options(k), problem.num_states(k), control[k]));
+  }
+  for (int e = 0; e < problem.num_events(); ++e)
+    out.set_event(e, problem.event_model(e), problem.event_time(e), problem.event_options(e));
+  return out;
+}
+
+Guess to_control_rate_guess(const OcpProblem& problem, const std::vector<int>& control, const Guess& guess) {
+  check_controls(problem, control, "to_control_rate_guess");
+  if (static_cast<int>(guess.phases.size()) != problem.num_phases())
+    throw std::invalid_argument("to_control_rate_guess: the guess has " + std::to_string(guess.phases.size()) +
+                                " phases, the problem " + std::to_string(problem.num_phases()));
+  Guess out = guess;
+  out.nu.clear();
+  out.nlp = NlpWarmStart{};
+  for (int k = 0; k < problem.num_phases(); ++k) {
+    GuessPhase& p = out.phases[k];
+    p.lambda.resize(0, 0);
+    const int c = control[k];
+    if (c < 0) continue;
+    if (p.u.rows() != problem.num_controls(k) || p.u.cols() != p.num_points())
+      throw std::invalid_argument("to_control_rate_guess: phase " + std::to_string(k) +
+                                  " of the guess has no controls to make a state of");
+    const int M = p.num_points();
+    const Eigen::RowVectorXd raw = p.u.row(c);
+    Eigen::RowVectorXd smooth = raw;
+    for (int j = 1; j + 1 < M; ++j) smooth(j) = 0.25 * raw(j - 1) + 0.5 * raw(j) + 0.25 * raw(j + 1);
+    // The rate by differences in the phase's own time (τ when no times).
+    const Eigen::VectorXd tau = guess.phase_tau(k);
+    double duration = 1.0;
+    if (p.t.size() == M && M > 1) duration = p.t(M - 1) - p.t(0);
+    else if (guess.event_times.size() == problem.num_events())
+      duration = guess.event_times(k + 1) - guess.event_times(k);
+    else
+      duration = problem.event_time(k + 1).value - problem.event_time(k).value;
+    Eigen::RowVectorXd rate = Eigen::RowVectorXd::Zero(M);
+    for (int j = 0; j + 1 < M; ++j) {
+      const double dt = (tau(j + 1) - tau(j)) * duration;
+      rate(j) = dt > 0 ? (smooth(j + 1) - smooth(j)) / dt : 0.0;
+    }
+    if (M > 1) rate(M - 1) = rate(M - 2);
+    Eigen::MatrixXd x(p.x.rows() + 1, M);
+    x << p.x, smooth;
+    p.x = std::move(x);
+    p.u.row(c) = rate;
+  }
+  return out;
+}
+
+OcpTrajectory from_control_rates(const OcpProblem& problem, const std::vector<int>& control,
+                                 const OcpTrajectory& rate_form) {
+  check_controls(problem, control, "from_control_rates");
+  OcpTrajectory out = rate_form;
+  for (int k = 0; k < problem.num_phases() && k < static_cast<int>(out.phases.size()); ++k) {
+    PhaseTrajectory& p = out.phases[k];
+    const int n = problem.num_states(k), c = control[k];
+    if (c < 0 || p.x.rows() != n + 1) continue;
+    p.u.row(c) = p.x.row(n);
+    p.x.conservativeResize(n, Eigen::NoChange);
+    if (p.lambda.rows() == n + 1) p.lambda.conservativeResize(n, Eigen::NoChange);
+    p.H.resize(0);
+    p.Huu_min.resize(0);
+  }
+  return out;
 }
 
 }  // namespace libopt

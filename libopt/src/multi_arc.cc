@@ -307,24 +307,11 @@ OcpProblem MultiArcProblem::direct_problem(double rate_weight) const {
     if (arcs_[a].kind == ArcKind::kUpperBound) o.control_lower = o.control_upper;
     if (arcs_[a].kind == ArcKind::kSingular && rate_weight > 0.0) {
       const int n = expanded_.num_states(a), c = arcs_[a].control;
-      const double lo = o.control_lower(c), hi = o.control_upper(c), range = hi - lo;
+      const double range = o.control_upper(c) - o.control_lower(c);
       // L = c w² with J̃ = ε ∫ (dũ/dt̃)² dt̃: c = ε J T / range².
       const double T = expanded_.time_scale(), J = expanded_.cost_scale();
-      auto grow = [n](Eigen::VectorXd v, double fill, double last) {
-        if (v.size() == 0) v = Eigen::VectorXd::Constant(n, fill);
-        v.conservativeResize(n + 1);
-        v(n) = last;
-        return v;
-      };
-      o.state_scale = grow(o.state_scale, 1.0, std::max(std::abs(lo), std::abs(hi)));
-      o.state_lower = grow(o.state_lower, -INFINITY, lo);
-      o.state_upper = grow(o.state_upper, INFINITY, hi);
-      o.control_lower(c) = -INFINITY;
-      o.control_upper(c) = INFINITY;
-      const std::string name = c < static_cast<int>(o.control_names.size()) ? o.control_names[c] : "u";
-      if (!o.state_names.empty()) o.state_names.push_back(name);
-      if (c < static_cast<int>(o.control_names.size())) o.control_names[c] = "d" + name + "/dt";
-      d.add_phase(make_control_rate_phase(expanded_.phase_model(a), c, rate_weight * J * T / (range * range)), o);
+      d.add_phase(make_control_rate_phase(expanded_.phase_model(a), c, rate_weight * J * T / (range * range)),
+                  control_rate_options(o, n, c));
       d.set_event(a + 1, expanded_.event_model(a + 1), expanded_.event_time(a + 1), expanded_.event_options(a + 1));
       continue;
     }

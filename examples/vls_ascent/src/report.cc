@@ -127,7 +127,7 @@ driver::CsvTable trajectory_csv(const AscentResult& r) {
       }
       csv.add_row({p.t(j), double(k), p.x(0, j), p.x(1, j) * kDeg, p.x(2, j), p.x(3, j), p.x(4, j),
                    beta * kDeg, p.lambda(0, j), p.lambda(1, j), p.lambda(2, j), p.lambda(3, j),
-                   p.lambda(4, j), p.H(j)});
+                   p.lambda(4, j), p.H.size() == p.t.size() ? p.H(j) : NAN});
     }
   }
   return csv;

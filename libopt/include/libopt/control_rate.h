@@ -16,8 +16,12 @@
 // at c, t, p); with kControls (u with w at c). f's new row and the penalty
 // add only constants and 2c to the derivatives.
 #include <memory>
+#include <vector>
 
+#include "libopt/guess.h"
+#include "libopt/ocp.h"
 #include "libopt/phase.h"
+#include "libopt/trajectory.h"
 
 namespace libopt {
 
@@ -25,5 +29,37 @@ namespace libopt {
 // range or a negative weight.
 std::shared_ptr<const PhaseModel> make_control_rate_phase(std::shared_ptr<const PhaseModel> base, int control,
                                                           double weight);
+
+// The options of such a phase from the wrapped phase's `o` (n states):
+// the control's bounds become the new state's (its scale the larger bound
+// magnitude, 1 when unbounded), the rate is unbounded, names follow
+// ("beta" → state "beta", control "dbeta/dt").
+PhaseOptions control_rate_options(PhaseOptions o, int num_states, int control);
+
+// The rate form of a whole statement: in every phase k with
+// control[k] ≥ 0 that control becomes the phase's last state, driven by
+// its rate, with `weight` · rate² added to the running cost (physical
+// units, the same weight in every such phase). Events, parameters and
+// scales are unchanged: an event sees the extra state and constrains only
+// what it constrained, so the state is free at the phase ends (the control
+// may still jump at an event). The direct path's remedy for a control that
+// rings on a constrained or singular arc; see docs/solve.md.
+// Throws std::invalid_argument for a wrong-sized `control` or an index out
+// of range.
+OcpProblem with_control_rates(const OcpProblem& problem, const std::vector<int>& control, double weight);
+
+// A guess of `problem` as a guess of with_control_rates(problem, control,
+// ·): each rated control (from the guess's controls, smoothed by a 1-2-1
+// filter, which removes a node-to-node oscillation) is appended to the
+// states, its rate by differences replaces it. Costates, ν and the NLP
+// warm start are dropped (they belong to the other statement). Throws
+// std::invalid_argument when a rated phase's guess has no controls.
+Guess to_control_rate_guess(const OcpProblem& problem, const std::vector<int>& control, const Guess& guess);
+
+// A trajectory of the rate form as a trajectory of `problem`: the extra
+// state back as the control, the rate dropped (costates of the extra
+// state, H and H_uu cleared in those phases).
+OcpTrajectory from_control_rates(const OcpProblem& problem, const std::vector<int>& control,
+                                 const OcpTrajectory& rate_form);
 
 }  // namespace libopt

@@ -73,6 +73,24 @@ TEST_CASE("vls_ascent: a 1 Pa dynamic-pressure cap exits 3 with the smallest ach
   fs::remove_all(out);
 }
 
+// About a minute (Release): the capped solve rings, then the pitch-rate
+// form of the capped phases at weights 1e-2 and 1e-3 with mesh refinement.
+TEST_CASE("vls_ascent: a 45 kPa cap is verified, its peak on the dense re-simulation within 0.1 %", "[.][slow]") {
+  const fs::path out = scratch("q45");
+  const fs::path config = fs::temp_directory_path() / "libopt_vls_q45.toml";
+  std::ofstream(config) << "[solver]\nmethod = \"direct\"\n[mission]\nmax_dynamic_pressure_pa = 45000.0\n";
+  REQUIRE(run_program(std::string(VLS_ASCENT_EXE) + " --quiet --no-plots --config " + config.string() +
+                      " --output " + out.string()) == 0);
+  std::ifstream in(out / "summary.json");
+  const nlohmann::json s = nlohmann::json::parse(in);
+  CHECK(s.at("status") == "converged");
+  CHECK(s.at("max_dynamic_pressure_pa").get<double>() <= 45000.0 * 1.001);
+  // Measured: t_f = 330.51088 s, m_f = 2822.7824 kg (weight 1e-3; 330.574 s at 1e-2).
+  CHECK(s.at("final_time_s").get<double>() == Approx(330.51088).epsilon(1e-6));
+  CHECK(s.at("strategy").get<std::string>().find("pitch-rate form") != std::string::npos);
+  fs::remove_all(out);
+}
+
 TEST_CASE("vls_ascent rejects bad input with exit code 2 and writes nothing") {
   const fs::path out = scratch("bad");
   const fs::path config = fs::temp_directory_path() / "libopt_vls_bad.toml";
