@@ -1,5 +1,6 @@
 #include <filesystem>
 #include <fstream>
+#include <string>
 
 #include <catch2/catch.hpp>
 #include <nlohmann/json.hpp>
@@ -15,6 +16,20 @@ fs::path scratch(const std::string& name) {
   const fs::path p = fs::temp_directory_path() / ("libopt_vls_driver_" + name);
   fs::remove_all(p);
   return p;
+}
+
+// A direct solve of the thesis ascent with a dynamic-pressure cap (Pa):
+// the exit code must be `exit_code`; returns summary.json.
+nlohmann::json capped_run(const std::string& name, double cap_pa, int exit_code) {
+  const fs::path out = scratch(name);
+  const fs::path config = fs::temp_directory_path() / ("libopt_vls_" + name + ".toml");
+  std::ofstream(config) << "[solver]\nmethod = \"direct\"\n[mission]\nmax_dynamic_pressure_pa = " << std::to_string(cap_pa) << "\n";
+  REQUIRE(run_program(std::string(VLS_ASCENT_EXE) + " --quiet --no-plots --config " + config.string() +
+                      " --output " + out.string()) == exit_code);
+  std::ifstream in(out / "summary.json");
+  const nlohmann::json s = nlohmann::json::parse(in);
+  fs::remove_all(out);
+  return s;
 }
 
 }  // namespace
@@ -58,37 +73,23 @@ TEST_CASE("vls_ascent: the nominal vehicle exits 3 with the evidence in the summ
 // The cap is checked before the capped solve: the minimum-violation solve
 // alone, 12 s (Release, idle machine).
 TEST_CASE("vls_ascent: a 1 Pa dynamic-pressure cap exits 3 with the smallest achievable peak") {
-  const fs::path out = scratch("q1");
-  const fs::path config = fs::temp_directory_path() / "libopt_vls_q1.toml";
-  std::ofstream(config) << "[solver]\nmethod = \"direct\"\n[mission]\nmax_dynamic_pressure_pa = 1.0\n";
-  REQUIRE(run_program(std::string(VLS_ASCENT_EXE) + " --quiet --no-plots --config " + config.string() +
-                      " --output " + out.string()) == 3);
-  std::ifstream in(out / "summary.json");
-  const nlohmann::json s = nlohmann::json::parse(in);
+  const nlohmann::json s = capped_run("q1", 1.0, 3);
   CHECK(s.at("status") == "infeasible");
   const auto& f = s.at("infeasible");
   CHECK(f.at("status") == "converged");
   // Measured 23231 Pa (21-node minimum-violation solve from the cold start).
   CHECK(f.at("min_peak_dynamic_pressure_pa").get<double>() == Approx(23231.0).epsilon(1e-3));
-  fs::remove_all(out);
 }
 
 // About a minute (Release): the capped solve rings, then the pitch-rate
 // form of the capped phases at weights 1e-2 and 1e-3 with mesh refinement.
 TEST_CASE("vls_ascent: a 45 kPa cap is verified, its peak on the dense re-simulation within 0.1 %", "[.][slow]") {
-  const fs::path out = scratch("q45");
-  const fs::path config = fs::temp_directory_path() / "libopt_vls_q45.toml";
-  std::ofstream(config) << "[solver]\nmethod = \"direct\"\n[mission]\nmax_dynamic_pressure_pa = 45000.0\n";
-  REQUIRE(run_program(std::string(VLS_ASCENT_EXE) + " --quiet --no-plots --config " + config.string() +
-                      " --output " + out.string()) == 0);
-  std::ifstream in(out / "summary.json");
-  const nlohmann::json s = nlohmann::json::parse(in);
+  const nlohmann::json s = capped_run("q45", 45000.0, 0);
   CHECK(s.at("status") == "converged");
   CHECK(s.at("max_dynamic_pressure_pa").get<double>() <= 45000.0 * 1.001);
   // Measured: t_f = 330.51088 s, m_f = 2822.7824 kg (weight 1e-3; 330.574 s at 1e-2).
   CHECK(s.at("final_time_s").get<double>() == Approx(330.51088).epsilon(1e-6));
   CHECK(s.at("strategy").get<std::string>().find("pitch-rate form") != std::string::npos);
-  fs::remove_all(out);
 }
 
 TEST_CASE("vls_ascent rejects bad input with exit code 2 and writes nothing") {

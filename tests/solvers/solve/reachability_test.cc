@@ -18,6 +18,13 @@ SolveOptions direct_options() {
   return o;
 }
 
+// closest_reachable of the final event with objective weight w (direct).
+Reachability closest_final(const OcpProblem& ocp, double w) {
+  ReachabilityOptions ro;
+  ro.objective_weight = w;
+  return closest_reachable(ocp, 1, direct_options(), nullptr, ro);
+}
+
 // The closest point of the |u| ≤ a reachable set to (x_f, 0): on its
 // boundary, reached by u = a on [0, s] and −a on [s, 1]; x1(1) =
 // a(−s² + 2s − ½), x2(1) = a(2s − 1). Golden-section search over s.
@@ -42,14 +49,13 @@ TEST_CASE("closest_reachable: a reachable target is reported reachable, its miss
           "[solve][reachability]") {
   const Eigen::Vector2d target(0.1, 0.0), scale(1.0, 1.0);
   const OcpProblem ocp = testing::make_double_integrator(target, scale);
-  ReachabilityOptions ro;
-  ro.objective_weight = 1e-4;
-  const Reachability r = closest_reachable(ocp, 1, direct_options(), nullptr, ro);
+  const double w = 1e-4;
+  const Reachability r = closest_final(ocp, w);
   INFO(r.message << "\n" << r.closest.full_report());
   REQUIRE(r.status == Status::kConverged);
   CHECK(r.reachable);
   // x(1) = (wI + G W)⁻¹ G W x_f: the miss is −w G⁻¹ x_f to first order (1.2e-4).
-  const Eigen::Vector2d expected = testing::relaxed_final_state(target, scale, ro.objective_weight) - target;
+  const Eigen::Vector2d expected = testing::relaxed_final_state(target, scale, w) - target;
   REQUIRE(r.miss.size() == 2);
   CHECK(std::abs(r.miss(0) - expected(0)) < 1e-8);
   CHECK(std::abs(r.miss(1) - expected(1)) < 1e-8);
@@ -73,9 +79,7 @@ TEST_CASE("closest_reachable: with |u| <= 0.1 the target x1(1) = 1 is out of rea
       bounded.set_event(e, ocp.event_model(e), ocp.event_time(e), ocp.event_options(e));
     ocp = bounded;
   }
-  ReachabilityOptions ro;
-  ro.objective_weight = 1e-6;
-  const Reachability r = closest_reachable(ocp, 1, direct_options(), nullptr, ro);
+  const Reachability r = closest_final(ocp, 1e-6);
   INFO(r.message << "\n" << r.closest.full_report());
   REQUIRE(r.status == Status::kConverged);
   CHECK_FALSE(r.reachable);
