@@ -155,8 +155,11 @@ MultiArcResult solve_multi_arc(const OcpProblem& problem, const std::vector<ArcP
     const DirectSummary& s = d.summary;
     SolveStep step{eps > 0.0 ? "direct (multi-arc, rate weight " + sci(eps) + ")" : "direct (multi-arc)", s.status,
                    s.message, s.iterations, s.constraint_evaluations, s.jacobian_evaluations, s.hessian_evaluations,
-                   seconds_since(ts)};
+                   seconds_since(ts), s.evaluation_time_s, s.ipopt_time_s, s.mesh_time_s};
     r.steps.push_back(step);
+    total.evaluation_time_s += step.evaluation_time_s;
+    total.ipopt_time_s += step.ipopt_time_s;
+    total.mesh_time_s += step.mesh_time_s;
     total.iterations += step.iterations;
     total.function_evaluations += step.function_evaluations;
     total.jacobian_evaluations += step.jacobian_evaluations;

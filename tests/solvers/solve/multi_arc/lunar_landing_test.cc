@@ -140,9 +140,19 @@ TEST_CASE("multi-arc: libopt::solve (kAuto, no guess) on the lunar landing takes
   REQUIRE(r.trajectory.phases.size() == 1);
   CHECK(r.trajectory.phases[0].u(0, 0) == 0.0);
   CHECK(r.trajectory.phases[0].u(0, r.trajectory.phases[0].u.cols() - 1) == kTmax);
-  bool has_step = false;
-  for (const SolveStep& s : r.steps) has_step = has_step || s.method == "collocation (multi-arc)";
+  bool has_step = false, has_direct = false;
+  for (const SolveStep& s : r.steps) {
+    has_step = has_step || s.method == "collocation (multi-arc)";
+    if (s.method.rfind("direct (multi-arc", 0) == 0) {
+      // Its time split, as every direct step reports it.
+      has_direct = true;
+      CHECK(s.evaluation_time_s > 0.0);
+      CHECK(s.ipopt_time_s > 0.0);
+      CHECK(s.evaluation_time_s + s.ipopt_time_s + s.mesh_time_s <= s.wall_time_s);
+    }
+  }
   CHECK(has_step);
+  CHECK(has_direct);
   WARN("solve() lunar landing: errors t_s " << r.arcs[0].t_end - ts << ", t_f " << r.trajectory.event_times(1) - tf
                                             << "; wall " << r.wall_time_s << " s");
 }
