@@ -322,18 +322,12 @@ OcpProblem MultiArcProblem::direct_problem(double rate_weight) const {
 }
 
 OcpTrajectory MultiArcProblem::unregularised(const OcpTrajectory& r) const {
-  OcpTrajectory out = r;
-  for (int a = 0; a < num_arcs() && a < static_cast<int>(out.phases.size()); ++a) {
-    PhaseTrajectory& p = out.phases[a];
-    const int n = expanded_.num_states(a);
-    if (p.x.rows() != n + 1 || arcs_[a].control < 0) continue;
-    p.u.row(arcs_[a].control) = p.x.row(n);
-    p.x.conservativeResize(n, Eigen::NoChange);
-    if (p.lambda.rows() == n + 1) p.lambda.conservativeResize(n, Eigen::NoChange);
-    p.H.resize(0);
-    p.Huu_min.resize(0);
-  }
-  return out;
+  // Only the regularised (singular) arcs carry the extra state; the others
+  // pass through from_control_rates unchanged.
+  std::vector<int> control(num_arcs(), -1);
+  for (int a = 0; a < num_arcs(); ++a)
+    if (arcs_[a].kind == ArcKind::kSingular) control[a] = arcs_[a].control;
+  return from_control_rates(expanded_, control, r);
 }
 
 double MultiArcProblem::rate_penalty(const OcpTrajectory& r, double rate_weight) const {

@@ -71,7 +71,6 @@ std::vector<double> free_values(const SolveResult& r) {
   return std::vector<double>(r.free_parameters.data(), r.free_parameters.data() + r.free_parameters.size());
 }
 
-
 // Flies the idealised design `flown` (its split fixed), from the nominal
 // optimum's states and controls: the direct ascent; without a verified
 // one, the closest reachable state decides between "unreachable" (the
