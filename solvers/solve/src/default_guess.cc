@@ -373,4 +373,34 @@ Guess default_guess(const OcpProblem& problem, int points) {
   return g;
 }
 
+Guess with_fitted_controls(const OcpProblem& problem, Guess guess) {
+  const int N = std::min<int>(problem.num_phases(), static_cast<int>(guess.phases.size()));
+  for (int k = 0; k < N; ++k) {
+    GuessPhase& p = guess.phases[k];
+    const int n = problem.num_states(k), nu = problem.num_controls(k);
+    const Eigen::Index M = p.x.cols();
+    if (nu == 0 || p.u.size() || p.x.rows() != n || M < 2) continue;
+    const Eigen::VectorXd tau = guess.phase_tau(k);
+    if (tau.size() != M) continue;
+    // The guess's own event times where it has them, else the problem's.
+    const bool own = guess.event_times.size() > k + 1;
+    const double t0 = own ? guess.event_times(k) : problem.event_time(k).value;
+    const double t1 = own ? guess.event_times(k + 1) : problem.event_time(k + 1).value;
+    const PhaseOptions& o = problem.phase_options(k);
+    const Eigen::VectorXd clo = bound_or(o.control_lower, nu, -INFINITY), chi = bound_or(o.control_upper, nu, INFINITY);
+    Eigen::VectorXd u(nu);
+    for (int c = 0; c < nu; ++c) u(c) = middle(clo(c), chi(c));
+    normalize_groups(o, &u);
+    p.u.resize(nu, M);
+    for (Eigen::Index j = 0; j < M; ++j) {
+      const Eigen::Index a = std::max<Eigen::Index>(j - 1, 0), b = std::min<Eigen::Index>(j + 1, M - 1);
+      const double dt = (tau(b) - tau(a)) * (t1 - t0);
+      const Eigen::VectorXd rate = dt > 0 ? Eigen::VectorXd((p.x.col(b) - p.x.col(a)) / dt) : Eigen::VectorXd::Zero(n);
+      u = fit_control(problem, k, t0 + tau(j) * (t1 - t0), p.x.col(j), rate, u);
+      p.u.col(j) = u;
+    }
+  }
+  return guess;
+}
+
 }  // namespace libopt

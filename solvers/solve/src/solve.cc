@@ -60,9 +60,9 @@ struct DirectOutcome {
 DirectOutcome run_direct(const OcpProblem& stated, const Guess& guess, Run& run, const std::string& label) {
   const auto t0 = Clock::now();
   DirectOutcome out;
-  const std::vector<StateGuess> states = guess.state_guesses();
   // Free parameters (and free times) start from the guess's values.
   const OcpProblem problem = guess.apply_to(stated);
+  const std::vector<StateGuess> states = with_fitted_controls(problem, guess).state_guesses();
   DirectOptions o = run.options().direct;
   if (!o.log) o.log = run.options().log;
   {

@@ -71,14 +71,17 @@ TEST_CASE("vls_ascent: the nominal vehicle exits 3 with the evidence in the summ
 }
 
 // The cap is checked before the capped solve: the minimum-violation solve
-// alone, 12 s (Release, idle machine).
+// alone, 9 s (Release).
 TEST_CASE("vls_ascent: a 1 Pa dynamic-pressure cap exits 3 with the smallest achievable peak") {
   const nlohmann::json s = capped_run("q1", 1.0, 3);
   CHECK(s.at("status") == "infeasible");
   const auto& f = s.at("infeasible");
   CHECK(f.at("status") == "converged");
-  // Measured 23231 Pa (21-node minimum-violation solve from the cold start).
-  CHECK(f.at("min_peak_dynamic_pressure_pa").get<double>() == Approx(23231.0).epsilon(1e-3));
+  // Measured 23119.9 Pa (21-node minimum-violation solve from the cold
+  // start, its controls fitted to the guessed states: with_fitted_controls;
+  // 23231 Pa from controls at the middle of their bounds, a local minimum
+  // 0.5 % higher).
+  CHECK(f.at("min_peak_dynamic_pressure_pa").get<double>() == Approx(23119.9).epsilon(1e-4));
 }
 
 // About a minute (Release): the capped solve rings, then the pitch-rate

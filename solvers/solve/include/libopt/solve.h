@@ -168,6 +168,14 @@ SolveResult solve(const OcpProblem& problem, const SolveOptions& options = {},
 // (least squares of the dynamics defect, inside the control bounds).
 Guess default_guess(const OcpProblem& problem, int points_per_phase = 21);
 
+// The guess with controls filled in where a phase has none (u empty), by
+// the same fit as default_guess: at each point, the controls that best fly
+// the guessed states' rate (central differences). Phases that have
+// controls are kept. solve() applies it before every direct step, so a
+// states-only guess (e.g. a cold start built for the indirect path) starts
+// Ipopt from controls that fly it rather than from the middle of the bounds.
+Guess with_fitted_controls(const OcpProblem& problem, Guess guess);
+
 // The result as the guess of another solve (warm start).
 Guess to_guess(const OcpProblem& problem, const SolveResult& result);
 
