@@ -39,9 +39,11 @@ double final_radius(const DirectResult& r) {
   return x(0, x.cols() - 1);
 }
 
-CollocationResult collocate(const IndirectMpbvp& bvp, const MpbvpSolution& guess, double tolerance) {
+CollocationResult collocate(const IndirectMpbvp& bvp, const MpbvpSolution& guess, double tolerance,
+                            CollocationScheme scheme = CollocationScheme::kHermiteSimpson) {
   CollocationOptions o;
   o.residual_tolerance = tolerance;
+  o.scheme = scheme;
   return solve_collocation(bvp, guess, o);
 }
 
@@ -50,9 +52,9 @@ DirectResult transcribe(const IndirectMpbvp& bvp) {
   return solve_direct(bvp.problem(), &guess, direct_options());
 }
 
-Outcome collocation(double tolerance) {
+Outcome collocation(double tolerance, CollocationScheme scheme) {
   IndirectMpbvp bvp(orbit_raising::make_problem());
-  const CollocationResult r = collocate(bvp, cold_guess(bvp), tolerance);
+  const CollocationResult r = collocate(bvp, cold_guess(bvp), tolerance, scheme);
   return outcome_of(r, final_radius(bvp, r.solution));
 }
 
@@ -90,7 +92,10 @@ std::vector<Case> orbit_cases(const std::vector<int>& threads, bool quick) {
   const double tolerance = quick ? 1e-6 : 1e-8;
   const int segments = quick ? 4 : 16;
   std::vector<Case> cases = {
-      {kProblem, "collocation", 1, kReference, [=]() { return collocation(tolerance); }},
+      {kProblem, "collocation", 1, kReference,
+       [=]() { return collocation(tolerance, CollocationScheme::kHermiteSimpson); }},
+      {kProblem, "collocation_lobatto5", 1, kReference,
+       [=]() { return collocation(tolerance, CollocationScheme::kLobatto5); }},
       {kProblem, "direct", 1, kReference, direct},
       {kProblem, "direct+indirect", 1, kReference, [=]() { return direct_then_indirect(tolerance); }},
   };

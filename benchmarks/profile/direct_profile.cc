@@ -31,7 +31,14 @@ void ipopt_log(DirectOptions* o) {
 
 void orbit() {
   const OcpProblem problem = orbit_raising::make_problem();
-  const std::vector<StateGuess> guess = {orbit_raising::spiral_state_guess()};
+  std::vector<StateGuess> guess = {orbit_raising::spiral_state_guess()};
+  if (std::getenv("PROFILE_FIT")) {  // controls fitted to the spiral (with_fitted_controls)
+    Guess g;
+    g.phases.resize(1);
+    g.phases[0].tau = guess[0].tau;
+    g.phases[0].x = guess[0].x;
+    guess = with_fitted_controls(problem, g).state_guesses();
+  }
   DirectOptions o;
   if (std::getenv("PROFILE_NODES")) o.nodes = std::atoi(std::getenv("PROFILE_NODES"));
   if (std::getenv("PROFILE_VERBOSE"))

@@ -1,18 +1,25 @@
 #include "libopt/solvers/collocation.h"
 
+#include <algorithm>
 #include <chrono>
+#include <memory>
+#include <optional>
 #include <cmath>
 #include <cstdio>
 #include <sstream>
 
 #include "collocation_system.h"
 #include "hermite.h"
+#include "lobatto.h"
+#include "stage_system.h"
 
 namespace libopt {
 namespace {
 
 using collocation::CollocationSystem;
 using collocation::HermiteInterval;
+using collocation::LobattoTableau;
+using collocation::StageSystem;
 
 // Interior points of the five-point Lobatto rule on [0, 1]: the defect of
 // the interpolant vanishes at the ends and the midpoint by construction.
@@ -113,6 +120,151 @@ int count_points(const std::vector<Eigen::VectorXd>& meshes) {
   return n;
 }
 
+// One mesh of a scheme: its Newton system, the defect per interval, the
+// refined meshes and the solution carried onto them.
+class MeshPass {
+ public:
+  virtual ~MeshPass() = default;
+  virtual NewtonSystem& system() = 0;
+  virtual Eigen::VectorXd pack(const MpbvpSolution& s) const = 0;
+  virtual MpbvpSolution unpack(const Eigen::VectorXd& z) const = 0;
+  // The defect of the converged z per interval (keeps the slopes for carry).
+  virtual bool residuals(const Eigen::VectorXd& z, MeshResiduals& out, std::string* error) = 0;
+  virtual std::vector<Eigen::VectorXd> refine(const MeshResiduals& res, double tol) const = 0;
+  // The solution on new meshes, by the scheme's interpolant.
+  virtual MpbvpSolution carry(const Eigen::VectorXd& z, const std::vector<Eigen::VectorXd>& meshes) const = 0;
+  virtual int rhs_evaluations() const = 0;
+  // Unknown points (nodes and stages) of these meshes, all phases.
+  virtual int points(const std::vector<Eigen::VectorXd>& meshes) const = 0;
+};
+
+// The three-stage formula with the midpoint eliminated (bvp4c).
+class SimpsonPass final : public MeshPass {
+ public:
+  SimpsonPass(const Mpbvp& problem, const std::vector<Eigen::VectorXd>& meshes)
+      : problem_(problem), system_(problem, meshes) {}
+  NewtonSystem& system() override { return system_; }
+  Eigen::VectorXd pack(const MpbvpSolution& s) const override { return system_.pack(s); }
+  MpbvpSolution unpack(const Eigen::VectorXd& z) const override { return system_.unpack(z); }
+  bool residuals(const Eigen::VectorXd& z, MeshResiduals& out, std::string* error) override {
+    solution_ = system_.unpack(z);
+    return system_.node_slopes(z, F_, error) &&
+           estimate_residuals(problem_, solution_, F_, out, &evaluations_, error);
+  }
+  std::vector<Eigen::VectorXd> refine(const MeshResiduals& res, double tol) const override {
+    return libopt::refine(solution_, res, tol);
+  }
+  MpbvpSolution carry(const Eigen::VectorXd&, const std::vector<Eigen::VectorXd>& meshes) const override {
+    return interpolate(solution_, F_, meshes);
+  }
+  int rhs_evaluations() const override { return system_.rhs_evaluations() + evaluations_; }
+  int points(const std::vector<Eigen::VectorXd>& meshes) const override { return count_points(meshes); }
+
+ private:
+  const Mpbvp& problem_;
+  CollocationSystem system_;
+  MpbvpSolution solution_;
+  std::vector<Eigen::MatrixXd> F_;
+  int evaluations_ = 0;
+};
+
+// Lobatto IIIA with 4 or 5 stages, the interior stages as unknowns. The
+// defect of the degree-s collocation polynomial is measured halfway
+// between consecutive points; it is O(h^s), so an interval over the
+// tolerance is split into the parts that rate predicts (2 to 4, with a
+// 20 % margin), which saves passes without overshooting far.
+class StagePass final : public MeshPass {
+ public:
+  StagePass(const Mpbvp& problem, const LobattoTableau& tableau, const std::vector<Eigen::VectorXd>& meshes)
+      : problem_(problem), tableau_(tableau), system_(problem, tableau, meshes) {}
+  NewtonSystem& system() override { return system_; }
+  Eigen::VectorXd pack(const MpbvpSolution& s) const override { return system_.pack(s); }
+  MpbvpSolution unpack(const Eigen::VectorXd& z) const override { return system_.unpack(z); }
+  bool residuals(const Eigen::VectorXd& z, MeshResiduals& out, std::string* error) override {
+    if (!system_.slopes(z, F_, error)) return false;
+    const int s = tableau_.stages();
+    const Eigen::VectorXd P = z.tail(problem_.num_parameters());
+    out.interval.resize(problem_.num_phases());
+    out.max = 0.0;
+    Eigen::VectorXd u, du, f;
+    for (int k = 0; k < problem_.num_phases(); ++k) {
+      const Eigen::VectorXd& t = system_.meshes()[k];
+      out.interval[k].resize(t.size() - 1);
+      for (Eigen::Index i = 0; i + 1 < t.size(); ++i) {
+        double r = 0.0;
+        for (int l = 0; l + 1 < s; ++l) {
+          const double theta = 0.5 * (tableau_.nodes()(l) + tableau_.nodes()(l + 1));
+          system_.polynomial(k, i, theta, z, F_, &u, &du);
+          ++evaluations_;
+          if (!problem_.rhs(k, t(i) + theta * (t(i + 1) - t(i)), u, P, f, nullptr, nullptr, error)) return false;
+          r = std::max(r, ((du - f).array().abs() / (1.0 + f.array().abs())).maxCoeff());
+        }
+        out.interval[k](i) = r;
+        out.max = std::max(out.max, r);
+      }
+    }
+    return true;
+  }
+  std::vector<Eigen::VectorXd> refine(const MeshResiduals& res, double tol) const override {
+    const double order = tableau_.stages();
+    std::vector<Eigen::VectorXd> meshes;
+    for (size_t k = 0; k < res.interval.size(); ++k) {
+      const Eigen::VectorXd& tau = system_.meshes()[k];
+      std::vector<double> t{tau(0)};
+      for (Eigen::Index i = 0; i + 1 < tau.size(); ++i) {
+        const double h = tau(i + 1) - tau(i), r = res.interval[k](i);
+        const int parts = r > tol ? std::clamp(static_cast<int>(std::ceil(1.2 * std::pow(r / tol, 1.0 / order))), 2, 4) : 1;
+        for (int p = 1; p < parts; ++p) t.push_back(tau(i) + h * p / parts);
+        t.push_back(tau(i + 1));
+      }
+      meshes.push_back(Eigen::Map<Eigen::VectorXd>(t.data(), static_cast<Eigen::Index>(t.size())));
+    }
+    return meshes;
+  }
+  MpbvpSolution carry(const Eigen::VectorXd& z, const std::vector<Eigen::VectorXd>& meshes) const override {
+    MpbvpSolution out;
+    out.parameters = z.tail(problem_.num_parameters());
+    Eigen::VectorXd u;
+    for (int k = 0; k < problem_.num_phases(); ++k) {
+      const Eigen::VectorXd& old = system_.meshes()[k];
+      const Eigen::VectorXd tau = collocation::stage_points(tableau_, meshes[k]);
+      MpbvpPhaseMesh m;
+      m.tau = tau;
+      m.y.resize(problem_.dimension(k), tau.size());
+      Eigen::Index i = 0;
+      for (Eigen::Index j = 0; j < tau.size(); ++j) {
+        while (i + 2 < old.size() && tau(j) > old(i + 1)) ++i;
+        system_.polynomial(k, i, (tau(j) - old(i)) / (old(i + 1) - old(i)), z, F_, &u, nullptr);
+        m.y.col(j) = u;
+      }
+      out.phases.push_back(std::move(m));
+    }
+    return out;
+  }
+  int rhs_evaluations() const override { return system_.rhs_evaluations() + evaluations_; }
+  int points(const std::vector<Eigen::VectorXd>& meshes) const override {
+    int n = 0;
+    for (const auto& m : meshes) n += static_cast<int>(m.size() - 1) * (tableau_.stages() - 1) + 1;
+    return n;
+  }
+
+ private:
+  const Mpbvp& problem_;
+  const LobattoTableau& tableau_;
+  StageSystem system_;
+  std::vector<Eigen::MatrixXd> F_;
+  int evaluations_ = 0;
+};
+
+int stages_of(CollocationScheme scheme) {
+  switch (scheme) {
+    case CollocationScheme::kLobatto4: return 4;
+    case CollocationScheme::kLobatto5: return 5;
+    case CollocationScheme::kHermiteSimpson: break;
+  }
+  return 3;
+}
+
 }  // namespace
 
 bool CollocationOptions::validate(std::string* why) const {
@@ -163,22 +315,29 @@ CollocationResult solve_collocation(const Mpbvp& problem, const MpbvpSolution& g
   MpbvpSolution current = guess;
   std::vector<Eigen::VectorXd> meshes;
   for (const auto& p : guess.phases) meshes.push_back(p.tau);
+  const int stages = stages_of(options.scheme);
+  const std::optional<LobattoTableau> tableau =
+      stages > 3 ? std::optional<LobattoTableau>(stages) : std::nullopt;
 
   for (int pass = 0;; ++pass) {
-    sum.mesh_points = count_points(meshes);
-    CollocationSystem system(problem, meshes);
-    Eigen::VectorXd z = system.pack(current);
+    std::unique_ptr<MeshPass> mesh;
+    if (tableau)
+      mesh = std::make_unique<StagePass>(problem, *tableau, meshes);
+    else
+      mesh = std::make_unique<SimpsonPass>(problem, meshes);
+    sum.mesh_points = mesh->points(meshes);
+    Eigen::VectorXd z = mesh->pack(current);
     // The residual at the solution comes with the defect estimate below.
     NewtonOptions newton = options.newton;
     newton.final_residual = false;
-    const NewtonSummary ns = solve_newton(system, z, newton);
+    const NewtonSummary ns = solve_newton(mesh->system(), z, newton);
     sum.newton_iterations += ns.iterations;
     sum.jacobian_evaluations += ns.jacobian_evaluations;
     sum.boundary_residual = 0.0;
-    current = system.unpack(z);
+    current = mesh->unpack(z);
     result.solution = current;
     if (ns.status != Status::kConverged) {
-      sum.rhs_evaluations += system.rhs_evaluations();
+      sum.rhs_evaluations += mesh->rhs_evaluations();
       return finish(ns.status, "Newton on a mesh of " + std::to_string(sum.mesh_points) +
                                    " points: " + ns.message);
     }
@@ -193,15 +352,10 @@ CollocationResult solve_collocation(const Mpbvp& problem, const MpbvpSolution& g
       if (problem.boundary(ya, yb, current.parameters, g, nullptr, &why))
         sum.boundary_residual = g.cwiseAbs().maxCoeff();
     }
-    std::vector<Eigen::MatrixXd> F;
     MeshResiduals res;
-    int evaluations = 0;
-    if (!system.node_slopes(z, F, &why) ||
-        !estimate_residuals(problem, current, F, res, &evaluations, &why)) {
-      sum.rhs_evaluations += system.rhs_evaluations() + evaluations;
-      return finish(Status::kNanDetected, "residual estimate failed: " + why);
-    }
-    sum.rhs_evaluations += system.rhs_evaluations() + evaluations;
+    const bool estimated = mesh->residuals(z, res, &why);
+    sum.rhs_evaluations += mesh->rhs_evaluations();
+    if (!estimated) return finish(Status::kNanDetected, "residual estimate failed: " + why);
     sum.max_residual = res.max;
     if (res.max <= options.residual_tolerance) {
       return finish(Status::kConverged, "converged: residual " + sci(res.max) +
@@ -212,15 +366,15 @@ CollocationResult solve_collocation(const Mpbvp& problem, const MpbvpSolution& g
                     "residual " + sci(res.max) + " still above tolerance after " +
                         std::to_string(pass) + " mesh refinements");
     }
-    const std::vector<Eigen::VectorXd> refined = refine(current, res, options.residual_tolerance);
-    if (count_points(refined) > options.max_mesh_points) {
+    const std::vector<Eigen::VectorXd> refined = mesh->refine(res, options.residual_tolerance);
+    if (mesh->points(refined) > options.max_mesh_points) {
       return finish(Status::kMeshLimit,
-                    "refinement needs " + std::to_string(count_points(refined)) +
+                    "refinement needs " + std::to_string(mesh->points(refined)) +
                         " mesh points, more than max_mesh_points = " +
                         std::to_string(options.max_mesh_points) + " (residual " +
                         sci(res.max) + ")");
     }
-    current = interpolate(current, F, refined);
+    current = mesh->carry(z, refined);
     meshes = refined;
     ++sum.refinements;
   }

@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <memory>
 #include <vector>
 
 namespace libopt {
@@ -10,6 +11,25 @@ namespace {
 double scaled_norm(const Eigen::VectorXd& d, const Eigen::VectorXd& z) {
   return (d.array().abs() / (1.0 + z.array().abs())).maxCoeff();
 }
+
+// J's factorisation: sparse LU, or with the system's local blocks condensed.
+class Factorisation {
+ public:
+  Factorisation(const NewtonSystem& system, SparseLuBackend backend) : sparse_(backend) {
+    std::vector<LocalBlock> blocks = system.local_blocks();
+    if (!blocks.empty()) condensed_ = std::make_unique<CondensedLu>(std::move(blocks), backend);
+  }
+  void analyze(const Eigen::SparseMatrix<double>& J) { condensed_ ? condensed_->analyze(J) : sparse_.analyze(J); }
+  bool factorize(const Eigen::SparseMatrix<double>& J) {
+    return condensed_ ? condensed_->factorize(J) : sparse_.factorize(J);
+  }
+  Eigen::VectorXd solve(const Eigen::VectorXd& b) const { return condensed_ ? condensed_->solve(b) : sparse_.solve(b); }
+  const std::string& message() const { return condensed_ ? condensed_->message() : sparse_.message(); }
+
+ private:
+  SparseLu sparse_;
+  std::unique_ptr<CondensedLu> condensed_;
+};
 
 std::string format(const char* fmt, double a, double b, double c) {
   char buffer[160];
@@ -33,7 +53,7 @@ NewtonSummary solve_newton(NewtonSystem& system, Eigen::VectorXd& z, const Newto
     s.message = "start vector contains NaN or Inf";
     return s;
   }
-  SparseLu lu(options.linear_solver);
+  Factorisation lu(system, options.linear_solver);
   Eigen::VectorXd F, F_trial;
   Eigen::SparseMatrix<double> J;
   std::string error;

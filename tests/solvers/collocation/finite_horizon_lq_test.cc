@@ -36,6 +36,8 @@ void check_against_care(lqr::Subsystem subsystem, lqr::Approach approach) {
   CHECK(d.max_error < 1e-6);
   CollocationOptions options;
   options.residual_tolerance = 1e-9;
+  options.scheme = GENERATE(CollocationScheme::kHermiteSimpson, CollocationScheme::kLobatto5);
+  INFO("scheme " << static_cast<int>(options.scheme));
   const CollocationResult r = solve_collocation(bvp, guess, options);
   INFO(r.summary.full_report());
   REQUIRE(r.summary.status == Status::kConverged);

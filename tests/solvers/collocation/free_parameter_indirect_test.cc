@@ -113,11 +113,16 @@ TEST_CASE("indirect MPBVP with free parameters: layout and exact Jacobians") {
 }
 
 TEST_CASE("indirect path with a free parameter: drift problem p* = 1/2, J* = 1/4") {
+  const CollocationScheme scheme = GENERATE(CollocationScheme::kHermiteSimpson, CollocationScheme::kLobatto4,
+                                            CollocationScheme::kLobatto5);
+  INFO("scheme " << static_cast<int>(scheme));
   const IndirectMpbvp bvp(testing::make_drift_problem());
   std::vector<PhaseGuess> g(1);
   g[0].tau = Eigen::VectorXd::LinSpaced(5, 0.0, 1.0);
   g[0].x = Eigen::RowVectorXd::LinSpaced(5, 0.0, 1.0);
-  const CollocationResult r = solve_collocation(bvp, bvp.make_guess(g));
+  CollocationOptions options;
+  options.scheme = scheme;
+  const CollocationResult r = solve_collocation(bvp, bvp.make_guess(g), options);
   INFO(r.summary.full_report());
   REQUIRE(r.summary.status == Status::kConverged);
   const OcpTrajectory tr = bvp.trajectory(r.solution);

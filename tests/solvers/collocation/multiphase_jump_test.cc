@@ -22,10 +22,15 @@ MpbvpSolution crude_guess(const IndirectMpbvp& bvp) {
 }  // namespace
 
 TEST_CASE("two-phase problem with a state jump and a free interface time: analytic optimum") {
+  const CollocationScheme scheme = GENERATE(CollocationScheme::kHermiteSimpson, CollocationScheme::kLobatto4,
+                                            CollocationScheme::kLobatto5);
+  INFO("scheme " << static_cast<int>(scheme));
   const OcpProblem ocp = testing::make_two_phase_jump_problem();
   IndirectMpbvp bvp(ocp);
   REQUIRE(bvp.num_parameters() == 1 + 3);  // t1, ν at three events
-  const CollocationResult r = solve_collocation(bvp, crude_guess(bvp));
+  CollocationOptions options;
+  options.scheme = scheme;
+  const CollocationResult r = solve_collocation(bvp, crude_guess(bvp), options);
   INFO(r.summary.full_report());
   REQUIRE(r.summary.status == Status::kConverged);
   const OcpTrajectory tr = bvp.trajectory(r.solution);

@@ -9,17 +9,26 @@
 
 using namespace libopt;
 
+// r(t_f) to 1e-9 of the converged answer 1.52527770065 (SciPy's solve_bvp
+// at tol 1e-8 gives 1.5252777006545), whatever the formula: the accuracy
+// of the answer, not a formula-dependent defect.
 TEST_CASE("Bryson-Ho orbit transfer by collocation from a constant-costate guess") {
+  const CollocationScheme scheme = GENERATE(CollocationScheme::kHermiteSimpson, CollocationScheme::kLobatto4,
+                                            CollocationScheme::kLobatto5);
+  INFO("scheme " << static_cast<int>(scheme));
   const OcpProblem ocp = orbit_raising::make_problem();
   IndirectMpbvp bvp(ocp);
   const MpbvpSolution guess = testing::orbit_cold_guess(bvp);
   CollocationOptions options;
   options.residual_tolerance = 1e-8;
+  options.scheme = scheme;
   const CollocationResult result = solve_collocation(bvp, guess, options);
   INFO(result.summary.full_report());
   REQUIRE(result.summary.status == Status::kConverged);
   const auto& y = result.solution.phases[0].y;
   const double r_final = y(0, y.cols() - 1);
-  CHECK(r_final == Approx(1.5252777).epsilon(1e-6));
+  CHECK(r_final == Approx(1.52527770065).margin(1e-9));
+  // The higher-order formulas need far fewer points (Simpson: 1072).
+  if (scheme == CollocationScheme::kLobatto5) CHECK(result.summary.mesh_points < 400);
   CHECK(result.summary.boundary_residual <= 1e-8);
 }

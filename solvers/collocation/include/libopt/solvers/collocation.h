@@ -17,7 +17,17 @@
 
 namespace libopt {
 
+// The collocation formula. kHermiteSimpson: three-stage Lobatto IIIA with
+// the midpoint eliminated (bvp4c; fourth order, C¹ cubic interpolant, its
+// defect O(h³)). kLobatto4 / kLobatto5: four / five stages with the
+// interior stage values as unknowns (orders 6 and 8 at the interval ends,
+// the collocation polynomial's defect O(h⁴) / O(h⁵)): far fewer points for
+// the same tolerance on smooth problems. The returned solution then holds
+// every point (nodes and stages) as its mesh.
+enum class CollocationScheme { kHermiteSimpson, kLobatto4, kLobatto5 };
+
 struct CollocationOptions {
+  CollocationScheme scheme = CollocationScheme::kHermiteSimpson;
   double residual_tolerance = 1e-7;  // max relative defect of the interpolant
   int max_mesh_points = 20000;       // all phases together
   int max_refinements = 25;

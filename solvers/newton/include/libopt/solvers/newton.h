@@ -6,11 +6,13 @@
 
 #include <functional>
 #include <string>
+#include <vector>
 
 #include <Eigen/Core>
 #include <Eigen/SparseCore>
 
 #include "libopt/logging.h"
+#include "libopt/solvers/condensed_lu.h"
 #include "libopt/solvers/sparse_lu.h"
 #include "libopt/status.h"
 
@@ -25,6 +27,10 @@ class NewtonSystem {
   // F(z) and its Jacobian (same sparsity pattern at every call is best).
   virtual bool jacobian(const Eigen::VectorXd& z, Eigen::VectorXd& F,
                         Eigen::SparseMatrix<double>& J, std::string* error) = 0;
+  // Groups of unknowns that only their own equations and the coupled ones
+  // involve (see condensed_lu.h): Newton then eliminates them block by
+  // block before the sparse factorisation. Empty: factorise J as it is.
+  virtual std::vector<LocalBlock> local_blocks() const { return {}; }
   // Names for diagnostics.
   virtual std::string equation_name(int i) const { return "F[" + std::to_string(i) + "]"; }
   virtual std::string unknown_name(int i) const { return "z[" + std::to_string(i) + "]"; }

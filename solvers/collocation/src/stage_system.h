@@ -1,0 +1,64 @@
+#pragma once
+// The collocation equations of an MPBVP for an s-stage Lobatto IIIA
+// formula (s = 4, 5) on a fixed mesh of intervals, as a NewtonSystem. The
+// interior stage values are unknowns beside the nodes: z = [y at every
+// point of phase 0 (nodes and stages, in τ order), ..., phase N-1, P]. Per
+// interval [τ_i, τ_i + h] with points Y_0 … Y_{s-1} (Y_0, Y_{s-1} the
+// nodes) and slopes F_l = F(τ_i + c_l h, Y_l):
+//   Y_j − Y_0 − h Σ_l a_jl F_l = 0,   j = 1 … s−1,
+// then the boundary residual g. The Jacobian is block-banded: each
+// interval's rows touch only its own s points and P.
+#include <string>
+#include <vector>
+
+#include "libopt/mpbvp.h"
+#include "libopt/solvers/newton.h"
+#include "block_pattern.h"
+#include "lobatto.h"
+
+namespace libopt::collocation {
+
+// Every point's τ (the interval ends and the stages between) of a mesh.
+Eigen::VectorXd stage_points(const LobattoTableau& tableau, const Eigen::VectorXd& mesh);
+
+class StageSystem final : public NewtonSystem {
+ public:
+  // meshes: the interval ends of each phase (τ from 0 to 1).
+  StageSystem(const Mpbvp& problem, const LobattoTableau& tableau, std::vector<Eigen::VectorXd> meshes);
+  int size() const override { return size_; }
+  bool residual(const Eigen::VectorXd& z, Eigen::VectorXd& R, std::string* error) override;
+  bool jacobian(const Eigen::VectorXd& z, Eigen::VectorXd& R, Eigen::SparseMatrix<double>& J,
+                std::string* error) override;
+  // Each interval's interior stages with their stage equations: Newton
+  // condenses them, so the sparse LU sees only the nodes and P.
+  std::vector<LocalBlock> local_blocks() const override;
+  std::string equation_name(int i) const override;
+  std::string unknown_name(int i) const override;
+
+  // Every point's τ (nodes and stages) of phase k.
+  const Eigen::VectorXd& points(int k) const { return points_[k]; }
+  Eigen::VectorXd pack(const MpbvpSolution& s) const;
+  // The solution at every point (nodes and stages).
+  MpbvpSolution unpack(const Eigen::VectorXd& z) const;
+  // F at every point of every phase.
+  bool slopes(const Eigen::VectorXd& z, std::vector<Eigen::MatrixXd>& F, std::string* error);
+  // The collocation polynomial of interval i of phase k at θ ∈ [0, 1] and
+  // its derivative, from z and the slopes F.
+  void polynomial(int k, Eigen::Index i, double theta, const Eigen::VectorXd& z,
+                  const std::vector<Eigen::MatrixXd>& F, Eigen::VectorXd* u, Eigen::VectorXd* du) const;
+  const std::vector<Eigen::VectorXd>& meshes() const { return meshes_; }
+  int rhs_evaluations() const { return rhs_evaluations_; }
+
+ private:
+  // R, and when J is set (holding the pattern, values zero) its values.
+  bool evaluate(const Eigen::VectorXd& z, Eigen::VectorXd& R, Eigen::SparseMatrix<double>* J, std::string* error);
+  const Mpbvp& problem_;
+  const LobattoTableau& tableau_;
+  std::vector<Eigen::VectorXd> meshes_, points_;
+  std::vector<int> offset_;  // first unknown of each phase
+  int p_offset_ = 0, boundary_offset_ = 0, size_ = 0;
+  int rhs_evaluations_ = 0;
+  BlockPattern pattern_;
+};
+
+}  // namespace libopt::collocation

@@ -1,0 +1,50 @@
+#pragma once
+// Sparse LU with static condensation: unknowns that appear only in their
+// own small group of equations (a collocation interval's interior stages)
+// are eliminated block by block with dense LU, and the Schur complement
+// on the remaining unknowns is factorised by SparseLu. The solve is exact
+// (block Gaussian elimination), so Newton's iterates are those of the full
+// factorisation up to rounding; the sparse factorisation only sees the
+// coupled unknowns, a fraction of the system, and no fill from the blocks.
+#include <memory>
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+#include <Eigen/SparseCore>
+
+#include "libopt/solvers/sparse_lu.h"
+
+namespace libopt {
+
+// `size` unknowns from first_unknown, eliminated with as many equations
+// from first_equation. They may appear in those equations and in coupled
+// ones (rows of no block), never in another block's; the block's
+// equations may involve any coupled unknown.
+struct LocalBlock {
+  int first_unknown = 0;
+  int first_equation = 0;
+  int size = 0;
+};
+
+class CondensedLu {
+ public:
+  CondensedLu(std::vector<LocalBlock> blocks, SparseLuBackend backend);
+  ~CondensedLu();
+  CondensedLu(const CondensedLu&) = delete;
+  CondensedLu& operator=(const CondensedLu&) = delete;
+  // Index maps and per-block patterns; again only when the pattern changes.
+  void analyze(const Eigen::SparseMatrix<double>& a);
+  // Dense block LUs and the sparse Schur complement's; false (with
+  // message()) when a block or the complement is singular.
+  bool factorize(const Eigen::SparseMatrix<double>& a);
+  Eigen::VectorXd solve(const Eigen::VectorXd& b) const;
+  const std::string& message() const { return message_; }
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+  std::string message_;
+};
+
+}  // namespace libopt
