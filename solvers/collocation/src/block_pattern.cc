@@ -10,20 +10,27 @@ int BlockPattern::add(int row, int col, int rows, int cols) {
 }
 
 void BlockPattern::finalize() {
-  // Rows per column: every block's rows over its columns, sorted, merged.
-  std::vector<std::vector<std::pair<int, int>>> ranges(size_);  // (first row, rows) per column
+  // Rows per column by counting: every block's rows over its columns, then
+  // each column sorted and merged where blocks overlap.
+  std::vector<int> outer(size_ + 1, 0);
   for (const Block& b : blocks_)
-    for (int j = 0; j < b.cols; ++j) ranges[b.col + j].push_back({b.row, b.rows});
-  std::vector<int> outer(size_ + 1, 0), inner;
+    for (int j = 0; j < b.cols; ++j) outer[b.col + j + 1] += b.rows;
+  for (int c = 0; c < size_; ++c) outer[c + 1] += outer[c];
+  std::vector<int> inner(outer[size_]), fill(outer.begin(), outer.end() - 1);
+  for (const Block& b : blocks_)
+    for (int j = 0; j < b.cols; ++j)
+      for (int i = 0; i < b.rows; ++i) inner[fill[b.col + j]++] = b.row + i;
+  int kept = 0;
   for (int c = 0; c < size_; ++c) {
-    std::vector<int> rows;
-    for (const auto& [first, count] : ranges[c])
-      for (int i = 0; i < count; ++i) rows.push_back(first + i);
-    std::sort(rows.begin(), rows.end());
-    rows.erase(std::unique(rows.begin(), rows.end()), rows.end());
-    inner.insert(inner.end(), rows.begin(), rows.end());
-    outer[c + 1] = static_cast<int>(inner.size());
+    int* first = inner.data() + outer[c];
+    int* last = inner.data() + outer[c + 1];
+    std::sort(first, last);
+    last = std::unique(first, last);
+    outer[c] = kept;
+    kept = static_cast<int>(std::copy(first, last, inner.data() + kept) - inner.data());
   }
+  outer[size_] = kept;
+  inner.resize(kept);
   pattern_.resize(size_, size_);
   pattern_.resizeNonZeros(static_cast<Eigen::Index>(inner.size()));
   std::copy(outer.begin(), outer.end(), pattern_.outerIndexPtr());

@@ -213,7 +213,7 @@ class StagePass final : public MeshPass {
       std::vector<double> t{tau(0)};
       for (Eigen::Index i = 0; i + 1 < tau.size(); ++i) {
         const double h = tau(i + 1) - tau(i), r = res.interval[k](i);
-        const int parts = r > tol ? std::clamp(static_cast<int>(std::ceil(1.2 * std::pow(r / tol, 1.0 / order))), 2, 4) : 1;
+        const int parts = r > tol ? std::clamp(static_cast<int>(std::ceil(1.2 * std::pow(r / tol, 1.0 / order))), 2, 8) : 1;
         for (int p = 1; p < parts; ++p) t.push_back(tau(i) + h * p / parts);
         t.push_back(tau(i + 1));
       }

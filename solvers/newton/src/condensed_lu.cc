@@ -9,21 +9,26 @@ namespace libopt {
 
 struct CondensedLu::Impl {
   std::vector<LocalBlock> blocks;
-  int n = 0, m = 0;                         // full and condensed sizes
-  std::vector<int> col_block, row_block;    // block of an unknown / equation (−1: coupled)
+  int n = 0, m = 0;                           // full and condensed sizes
+  std::vector<int> col_block, row_block;      // block of an unknown / equation (−1: coupled)
   std::vector<int> reduced_col, reduced_row;  // condensed index of a coupled unknown / equation
   std::vector<int> coupled_col, coupled_row;  // their inverses
+  // Where each stored entry of A goes (in A's compressed order, fixed by
+  // analyze): kind 0 into S's values, 1 into its block's A_ll, 2 into A_lg,
+  // 3 into A_gl; dest the index inside that array.
+  std::vector<unsigned char> kind;
+  std::vector<int> dest;
   // Per block: the coupled columns its equations touch and the coupled rows
-  // its unknowns appear in (condensed indices), and the dense pieces.
+  // its unknowns appear in (condensed indices), the dense pieces, and where
+  // −A_gl A_ll⁻¹ A_lg lands in S's values.
   struct Piece {
-    std::vector<int> cols, rows;
-    Eigen::MatrixXd A_ll, A_lg, A_gl, X;    // X = A_ll⁻¹ A_lg
+    std::vector<int> cols, rows, slots;
+    Eigen::MatrixXd A_ll, A_lg, A_gl, X, update;  // X = A_ll⁻¹ A_lg
     Eigen::PartialPivLU<Eigen::MatrixXd> lu;
   };
   std::vector<Piece> pieces;
-  Eigen::SparseMatrix<double> S;
-  std::vector<Eigen::Triplet<double>> triplets;
-  std::vector<int> s_outer, s_inner;
+  Eigen::SparseMatrix<double> S;  // pattern fixed by analyze, values refilled
+  int nnz = -1;                   // A's stored entries at analyze
   SparseLu sparse;
   explicit Impl(SparseLuBackend backend) : sparse(backend) {}
 };
@@ -38,6 +43,7 @@ CondensedLu::~CondensedLu() = default;
 void CondensedLu::analyze(const Eigen::SparseMatrix<double>& a) {
   Impl& d = *impl_;
   d.n = static_cast<int>(a.rows());
+  d.nnz = static_cast<int>(a.nonZeros());
   d.col_block.assign(d.n, -1);
   d.row_block.assign(d.n, -1);
   for (int b = 0; b < static_cast<int>(d.blocks.size()); ++b) {
@@ -71,79 +77,121 @@ void CondensedLu::analyze(const Eigen::SparseMatrix<double>& a) {
       if (rb >= 0 && cb < 0) d.pieces[rb].cols.push_back(d.reduced_col[c]);
       if (cb >= 0 && rb < 0) d.pieces[cb].rows.push_back(d.reduced_row[r]);
     }
-  for (Impl::Piece& p : d.pieces) {
+  for (Impl::Piece& p : d.pieces)
     for (std::vector<int>* v : {&p.cols, &p.rows}) {
       std::sort(v->begin(), v->end());
       v->erase(std::unique(v->begin(), v->end()), v->end());
     }
+  // S's pattern: the coupled part of A and every block's update, as
+  // (column, row) pairs sorted into compressed columns.
+  std::vector<std::pair<int, int>> entries;
+  for (int c = 0; c < d.n; ++c) {
+    if (d.col_block[c] >= 0) continue;
+    for (Eigen::SparseMatrix<double>::InnerIterator it(a, c); it; ++it)
+      if (d.row_block[it.row()] < 0) entries.emplace_back(d.reduced_col[c], d.reduced_row[it.row()]);
   }
-  d.s_outer.clear();  // the Schur complement's pattern: analysed again
-  d.s_inner.clear();
-}
-
-bool CondensedLu::factorize(const Eigen::SparseMatrix<double>& a) {
-  Impl& d = *impl_;
-  if (static_cast<int>(a.rows()) != d.n) analyze(a);
-  for (size_t b = 0; b < d.blocks.size(); ++b) {
-    Impl::Piece& p = d.pieces[b];
-    const int s = d.blocks[b].size;
-    p.A_ll.setZero(s, s);
-    p.A_lg.setZero(s, static_cast<Eigen::Index>(p.cols.size()));
-    p.A_gl.setZero(static_cast<Eigen::Index>(p.rows.size()), s);
+  for (const Impl::Piece& p : d.pieces)
+    for (int c : p.cols)
+      for (int r : p.rows) entries.emplace_back(c, r);
+  std::sort(entries.begin(), entries.end());
+  entries.erase(std::unique(entries.begin(), entries.end()), entries.end());
+  std::vector<int> outer(d.m + 1, 0), inner(entries.size());
+  for (size_t e = 0; e < entries.size(); ++e) {
+    ++outer[entries[e].first + 1];
+    inner[e] = entries[e].second;
   }
-  d.triplets.clear();
-  auto position = [](const std::vector<int>& v, int x) {
-    return static_cast<Eigen::Index>(std::lower_bound(v.begin(), v.end(), x) - v.begin());
+  for (int c = 0; c < d.m; ++c) outer[c + 1] += outer[c];
+  d.S.resize(d.m, d.m);
+  d.S.resizeNonZeros(static_cast<Eigen::Index>(inner.size()));
+  std::copy(outer.begin(), outer.end(), d.S.outerIndexPtr());
+  std::copy(inner.begin(), inner.end(), d.S.innerIndexPtr());
+  std::fill(d.S.valuePtr(), d.S.valuePtr() + inner.size(), 0.0);
+  auto slot = [&](int row, int col) {
+    const int* at = std::lower_bound(inner.data() + outer[col], inner.data() + outer[col + 1], row);
+    return static_cast<int>(at - inner.data());
   };
+  auto position = [](const std::vector<int>& v, int x) {
+    return static_cast<int>(std::lower_bound(v.begin(), v.end(), x) - v.begin());
+  };
+  // Each entry of A: its destination.
+  d.kind.assign(d.nnz, 0);
+  d.dest.assign(d.nnz, -1);
   for (int c = 0; c < d.n; ++c) {
     const int cb = d.col_block[c];
-    for (Eigen::SparseMatrix<double>::InnerIterator it(a, c); it; ++it) {
-      const int r = static_cast<int>(it.row());
+    for (int e = a.outerIndexPtr()[c]; e < a.outerIndexPtr()[c + 1]; ++e) {
+      const int r = a.innerIndexPtr()[e];
       const int rb = d.row_block[r];
-      const double v = it.value();
       if (rb >= 0 && cb >= 0) {
-        if (rb != cb) {
-          message_ = "an eliminated unknown appears in another block's equations";
-          return false;
-        }
-        d.pieces[rb].A_ll(r - d.blocks[rb].first_equation, c - d.blocks[cb].first_unknown) += v;
+        if (rb != cb) continue;  // kind stays 0 with dest −1: reported by factorize
+        const int s = d.blocks[rb].size;
+        d.kind[e] = 1;
+        d.dest[e] = (r - d.blocks[rb].first_equation) + s * (c - d.blocks[cb].first_unknown);
       } else if (rb >= 0) {
-        Impl::Piece& p = d.pieces[rb];
-        p.A_lg(r - d.blocks[rb].first_equation, position(p.cols, d.reduced_col[c])) += v;
+        const int s = d.blocks[rb].size;
+        d.kind[e] = 2;
+        d.dest[e] = (r - d.blocks[rb].first_equation) + s * position(d.pieces[rb].cols, d.reduced_col[c]);
       } else if (cb >= 0) {
-        Impl::Piece& p = d.pieces[cb];
-        p.A_gl(position(p.rows, d.reduced_row[r]), c - d.blocks[cb].first_unknown) += v;
+        const int rows = static_cast<int>(d.pieces[cb].rows.size());
+        d.kind[e] = 3;
+        d.dest[e] = position(d.pieces[cb].rows, d.reduced_row[r]) + rows * (c - d.blocks[cb].first_unknown);
       } else {
-        d.triplets.emplace_back(d.reduced_row[r], d.reduced_col[c], v);
+        d.dest[e] = slot(d.reduced_row[r], d.reduced_col[c]);
       }
     }
   }
   for (size_t b = 0; b < d.blocks.size(); ++b) {
     Impl::Piece& p = d.pieces[b];
+    const int s = d.blocks[b].size;
+    p.slots.clear();
+    for (int c : p.cols)
+      for (int r : p.rows) p.slots.push_back(slot(r, c));  // column-major, as update
+    p.A_ll.setZero(s, s);
+    p.A_lg.setZero(s, static_cast<Eigen::Index>(p.cols.size()));
+    p.A_gl.setZero(static_cast<Eigen::Index>(p.rows.size()), s);
+  }
+  d.sparse.analyze(d.S);
+}
+
+bool CondensedLu::factorize(const Eigen::SparseMatrix<double>& a) {
+  Impl& d = *impl_;
+  if (static_cast<int>(a.rows()) != d.n || static_cast<int>(a.nonZeros()) != d.nnz) analyze(a);
+  for (Impl::Piece& p : d.pieces) {
+    p.A_ll.setZero();
+    p.A_lg.setZero();
+    p.A_gl.setZero();
+  }
+  double* S = d.S.valuePtr();
+  std::fill(S, S + d.S.nonZeros(), 0.0);
+  const double* v = a.valuePtr();
+  for (int c = 0; c < d.n; ++c) {
+    const int cb = d.col_block[c];
+    for (int e = a.outerIndexPtr()[c]; e < a.outerIndexPtr()[c + 1]; ++e) {
+      const int at = d.dest[e];
+      switch (d.kind[e]) {
+        case 0:
+          if (at < 0) {
+            message_ = "an eliminated unknown appears in another block's equations";
+            return false;
+          }
+          S[at] += v[e];
+          break;
+        case 1: d.pieces[cb].A_ll.data()[at] += v[e]; break;
+        case 2: d.pieces[d.row_block[a.innerIndexPtr()[e]]].A_lg.data()[at] += v[e]; break;
+        default: d.pieces[cb].A_gl.data()[at] += v[e]; break;
+      }
+    }
+  }
+  for (Impl::Piece& p : d.pieces) {
     p.lu.compute(p.A_ll);
     // PartialPivLU does not report singularity: check the pivots.
-    const Eigen::VectorXd pivots = p.lu.matrixLU().diagonal().cwiseAbs();
+    const auto pivots = p.lu.matrixLU().diagonal().cwiseAbs();
     if (!(pivots.minCoeff() > 1e-14 * std::max(1.0, pivots.maxCoeff()))) {
       message_ = "a condensed block is singular to working precision";
       return false;
     }
     p.X = p.lu.solve(p.A_lg);
-    const Eigen::MatrixXd update = -p.A_gl * p.X;
-    for (Eigen::Index i = 0; i < update.rows(); ++i)
-      for (Eigen::Index j = 0; j < update.cols(); ++j)
-        d.triplets.emplace_back(p.rows[i], p.cols[j], update(i, j));
-  }
-  d.S.resize(d.m, d.m);
-  d.S.setFromTriplets(d.triplets.begin(), d.triplets.end());
-  d.S.makeCompressed();
-  const bool same = d.s_outer.size() == static_cast<size_t>(d.m + 1) &&
-                    std::equal(d.s_outer.begin(), d.s_outer.end(), d.S.outerIndexPtr()) &&
-                    d.s_inner.size() == static_cast<size_t>(d.S.nonZeros()) &&
-                    std::equal(d.s_inner.begin(), d.s_inner.end(), d.S.innerIndexPtr());
-  if (!same) {
-    d.sparse.analyze(d.S);
-    d.s_outer.assign(d.S.outerIndexPtr(), d.S.outerIndexPtr() + d.m + 1);
-    d.s_inner.assign(d.S.innerIndexPtr(), d.S.innerIndexPtr() + d.S.nonZeros());
+    p.update.noalias() = p.A_gl * p.X;
+    for (Eigen::Index i = 0; i < p.update.size(); ++i) S[p.slots[i]] -= p.update.data()[i];
   }
   if (!d.sparse.factorize(d.S)) {
     message_ = d.sparse.message();

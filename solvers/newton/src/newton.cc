@@ -1,5 +1,6 @@
 #include "libopt/solvers/newton.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <memory>
@@ -77,13 +78,17 @@ NewtonSummary solve_newton(NewtonSystem& system, Eigen::VectorXd& z, const Newto
       return s;
     }
     J.makeCompressed();
-    // Symbolic analysis only when the sparsity pattern changed.
-    const std::vector<int> outer(J.outerIndexPtr(), J.outerIndexPtr() + J.outerSize() + 1);
-    const std::vector<int> inner(J.innerIndexPtr(), J.innerIndexPtr() + J.nonZeros());
-    if (outer != pattern_outer || inner != pattern_inner) {
+    // Symbolic analysis only when the sparsity pattern changed (compared in
+    // place: a copy per step would allocate and free megabytes on fine meshes).
+    const bool same_pattern =
+        pattern_outer.size() == static_cast<size_t>(J.outerSize() + 1) &&
+        pattern_inner.size() == static_cast<size_t>(J.nonZeros()) &&
+        std::equal(pattern_outer.begin(), pattern_outer.end(), J.outerIndexPtr()) &&
+        std::equal(pattern_inner.begin(), pattern_inner.end(), J.innerIndexPtr());
+    if (!same_pattern) {
       lu.analyze(J);
-      pattern_outer = outer;
-      pattern_inner = inner;
+      pattern_outer.assign(J.outerIndexPtr(), J.outerIndexPtr() + J.outerSize() + 1);
+      pattern_inner.assign(J.innerIndexPtr(), J.innerIndexPtr() + J.nonZeros());
     }
     if (!lu.factorize(J)) {
       s.status = Status::kSingularJacobian;
