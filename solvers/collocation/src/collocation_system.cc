@@ -25,31 +25,13 @@ CollocationSystem::CollocationSystem(const Mpbvp& problem, std::vector<Eigen::Ve
   p_offset_ = off;
   size_ = off + problem.num_parameters();
   boundary_offset_ = rows;
+  layout_ = lay_out(problem, meshes_);
 }
 
-Eigen::VectorXd CollocationSystem::pack(const MpbvpSolution& s) const {
-  Eigen::VectorXd z(size_);
-  for (int k = 0; k < problem_.num_phases(); ++k) {
-    const int d = problem_.dimension(k);
-    for (Eigen::Index j = 0; j < meshes_[k].size(); ++j)
-      z.segment(offset_[k] + d * j, d) = s.interpolate(k, meshes_[k](j));
-  }
-  z.tail(problem_.num_parameters()) = s.parameters;
-  return z;
-}
+Eigen::VectorXd CollocationSystem::pack(const MpbvpSolution& s) const { return collocation::pack(problem_, layout_, s); }
 
 MpbvpSolution CollocationSystem::unpack(const Eigen::VectorXd& z) const {
-  MpbvpSolution s;
-  for (int k = 0; k < problem_.num_phases(); ++k) {
-    const int d = problem_.dimension(k);
-    const Eigen::Index M = meshes_[k].size();
-    MpbvpPhaseMesh mesh;
-    mesh.tau = meshes_[k];
-    mesh.y = Eigen::Map<const Eigen::MatrixXd>(z.data() + offset_[k], d, M);
-    s.phases.push_back(std::move(mesh));
-  }
-  s.parameters = z.tail(problem_.num_parameters());
-  return s;
+  return collocation::unpack(problem_, layout_, z);
 }
 
 bool CollocationSystem::residual(const Eigen::VectorXd& z, Eigen::VectorXd& R, std::string* error) {
@@ -67,22 +49,7 @@ bool CollocationSystem::jacobian(const Eigen::VectorXd& z, Eigen::VectorXd& R,
 
 bool CollocationSystem::node_slopes(const Eigen::VectorXd& z, std::vector<Eigen::MatrixXd>& F,
                                     std::string* error) {
-  const Eigen::VectorXd P = z.tail(problem_.num_parameters());
-  F.resize(problem_.num_phases());
-  for (int k = 0; k < problem_.num_phases(); ++k) {
-    const int d = problem_.dimension(k);
-    const Eigen::Index M = meshes_[k].size();
-    F[k].resize(d, M);
-    Eigen::VectorXd f;
-    for (Eigen::Index j = 0; j < M; ++j) {
-      ++rhs_evaluations_;
-      if (!problem_.rhs(k, meshes_[k](j), z.segment(offset_[k] + d * j, d), P, f, nullptr,
-                        nullptr, error))
-        return false;
-      F[k].col(j) = f;
-    }
-  }
-  return true;
+  return slopes(problem_, layout_, z, F, &rhs_evaluations_, error);
 }
 
 bool CollocationSystem::evaluate(const Eigen::VectorXd& z, Eigen::VectorXd& R, Triplets* t,
@@ -171,14 +138,8 @@ std::string CollocationSystem::equation_name(int i) const {
 
 std::string CollocationSystem::unknown_name(int i) const {
   if (i >= p_offset_) return problem_.parameter_name(i - p_offset_);
-  for (int k = problem_.num_phases() - 1; k >= 0; --k) {
-    if (i >= offset_[k]) {
-      const int d = problem_.dimension(k);
-      return problem_.component_name(k, (i - offset_[k]) % d) + " at node " +
-             std::to_string((i - offset_[k]) / d) + " of phase " + std::to_string(k);
-    }
-  }
-  return NewtonSystem::unknown_name(i);
+  const std::string name = point_unknown_name(problem_, layout_, i, "node");
+  return name.empty() ? NewtonSystem::unknown_name(i) : name;
 }
 
 }  // namespace libopt::collocation

@@ -11,6 +11,7 @@
 
 #include "libopt/mpbvp.h"
 #include "libopt/solvers/newton.h"
+#include "point_values.h"
 
 namespace libopt::collocation {
 
@@ -37,6 +38,7 @@ class CollocationSystem final : public NewtonSystem {
   const Mpbvp& problem_;
   std::vector<Eigen::VectorXd> meshes_;
   std::vector<int> offset_;   // first unknown of each phase
+  PointLayout layout_;        // the same, for the shared point helpers
   int p_offset_ = 0, boundary_offset_ = 0, size_ = 0;
   int rhs_evaluations_ = 0;
   // Kept between Jacobians: its capacity (MBs on fine meshes) would

@@ -26,6 +26,7 @@ StageSystem::StageSystem(const Mpbvp& problem, const LobattoTableau& tableau, st
   p_offset_ = off;
   size_ = off + problem.num_parameters();
   boundary_offset_ = rows;
+  layout_ = lay_out(problem, points_);
   // The Jacobian's blocks, in the order evaluate() fills them.
   pattern_ = BlockPattern(size_);
   const int np = problem.num_parameters();
@@ -51,29 +52,9 @@ StageSystem::StageSystem(const Mpbvp& problem, const LobattoTableau& tableau, st
   pattern_.finalize();
 }
 
-Eigen::VectorXd StageSystem::pack(const MpbvpSolution& s) const {
-  Eigen::VectorXd z(size_);
-  for (int k = 0; k < problem_.num_phases(); ++k) {
-    const int d = problem_.dimension(k);
-    for (Eigen::Index j = 0; j < points_[k].size(); ++j)
-      z.segment(offset_[k] + d * j, d) = s.interpolate(k, points_[k](j));
-  }
-  z.tail(problem_.num_parameters()) = s.parameters;
-  return z;
-}
+Eigen::VectorXd StageSystem::pack(const MpbvpSolution& s) const { return collocation::pack(problem_, layout_, s); }
 
-MpbvpSolution StageSystem::unpack(const Eigen::VectorXd& z) const {
-  MpbvpSolution s;
-  for (int k = 0; k < problem_.num_phases(); ++k) {
-    const int d = problem_.dimension(k);
-    MpbvpPhaseMesh mesh;
-    mesh.tau = points_[k];
-    mesh.y = Eigen::Map<const Eigen::MatrixXd>(z.data() + offset_[k], d, points_[k].size());
-    s.phases.push_back(std::move(mesh));
-  }
-  s.parameters = z.tail(problem_.num_parameters());
-  return s;
-}
+MpbvpSolution StageSystem::unpack(const Eigen::VectorXd& z) const { return collocation::unpack(problem_, layout_, z); }
 
 bool StageSystem::residual(const Eigen::VectorXd& z, Eigen::VectorXd& R, std::string* error) {
   return evaluate(z, R, nullptr, error);
@@ -86,21 +67,7 @@ bool StageSystem::jacobian(const Eigen::VectorXd& z, Eigen::VectorXd& R, Eigen::
 }
 
 bool StageSystem::slopes(const Eigen::VectorXd& z, std::vector<Eigen::MatrixXd>& F, std::string* error) {
-  const Eigen::VectorXd P = z.tail(problem_.num_parameters());
-  F.resize(problem_.num_phases());
-  Eigen::VectorXd f;
-  for (int k = 0; k < problem_.num_phases(); ++k) {
-    const int d = problem_.dimension(k);
-    const Eigen::Index M = points_[k].size();
-    F[k].resize(d, M);
-    for (Eigen::Index j = 0; j < M; ++j) {
-      ++rhs_evaluations_;
-      if (!problem_.rhs(k, points_[k](j), z.segment(offset_[k] + d * j, d), P, f, nullptr, nullptr, error))
-        return false;
-      F[k].col(j) = f;
-    }
-  }
-  return true;
+  return collocation::slopes(problem_, layout_, z, F, &rhs_evaluations_, error);
 }
 
 void StageSystem::polynomial(int k, Eigen::Index i, double theta, const Eigen::VectorXd& z,
@@ -224,14 +191,8 @@ std::string StageSystem::equation_name(int i) const {
 
 std::string StageSystem::unknown_name(int i) const {
   if (i >= p_offset_) return problem_.parameter_name(i - p_offset_);
-  for (int k = problem_.num_phases() - 1; k >= 0; --k) {
-    if (i >= offset_[k]) {
-      const int d = problem_.dimension(k);
-      return problem_.component_name(k, (i - offset_[k]) % d) + " at point " + std::to_string((i - offset_[k]) / d) +
-             " of phase " + std::to_string(k);
-    }
-  }
-  return NewtonSystem::unknown_name(i);
+  const std::string name = point_unknown_name(problem_, layout_, i, "point");
+  return name.empty() ? NewtonSystem::unknown_name(i) : name;
 }
 
 }  // namespace libopt::collocation

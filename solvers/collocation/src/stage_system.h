@@ -15,6 +15,7 @@
 #include "libopt/solvers/newton.h"
 #include "block_pattern.h"
 #include "lobatto.h"
+#include "point_values.h"
 
 namespace libopt::collocation {
 
@@ -56,6 +57,7 @@ class StageSystem final : public NewtonSystem {
   const LobattoTableau& tableau_;
   std::vector<Eigen::VectorXd> meshes_, points_;
   std::vector<int> offset_;  // first unknown of each phase
+  PointLayout layout_;       // the same, for the shared point helpers
   int p_offset_ = 0, boundary_offset_ = 0, size_ = 0;
   int rhs_evaluations_ = 0;
   BlockPattern pattern_;

@@ -1,0 +1,72 @@
+#include "point_values.h"
+
+namespace libopt::collocation {
+
+PointLayout lay_out(const Mpbvp& problem, std::vector<Eigen::VectorXd> points) {
+  PointLayout l;
+  l.points = std::move(points);
+  int off = 0;
+  for (int k = 0; k < problem.num_phases(); ++k) {
+    l.offset.push_back(off);
+    off += problem.dimension(k) * static_cast<int>(l.points[k].size());
+  }
+  l.size = off + problem.num_parameters();
+  return l;
+}
+
+Eigen::VectorXd pack(const Mpbvp& problem, const PointLayout& l, const MpbvpSolution& s) {
+  Eigen::VectorXd z(l.size);
+  for (int k = 0; k < problem.num_phases(); ++k) {
+    const int d = problem.dimension(k);
+    for (Eigen::Index j = 0; j < l.points[k].size(); ++j)
+      z.segment(l.offset[k] + d * j, d) = s.interpolate(k, l.points[k](j));
+  }
+  z.tail(problem.num_parameters()) = s.parameters;
+  return z;
+}
+
+MpbvpSolution unpack(const Mpbvp& problem, const PointLayout& l, const Eigen::VectorXd& z) {
+  MpbvpSolution s;
+  for (int k = 0; k < problem.num_phases(); ++k) {
+    MpbvpPhaseMesh mesh;
+    mesh.tau = l.points[k];
+    mesh.y = Eigen::Map<const Eigen::MatrixXd>(z.data() + l.offset[k], problem.dimension(k), l.points[k].size());
+    s.phases.push_back(std::move(mesh));
+  }
+  s.parameters = z.tail(problem.num_parameters());
+  return s;
+}
+
+bool slopes(const Mpbvp& problem, const PointLayout& l, const Eigen::VectorXd& z, std::vector<Eigen::MatrixXd>& F,
+            int* evaluations, std::string* error) {
+  const Eigen::VectorXd P = z.tail(problem.num_parameters());
+  F.resize(problem.num_phases());
+  Eigen::VectorXd f;
+  for (int k = 0; k < problem.num_phases(); ++k) {
+    const int d = problem.dimension(k);
+    const Eigen::Index M = l.points[k].size();
+    F[k].resize(d, M);
+    for (Eigen::Index j = 0; j < M; ++j) {
+      ++*evaluations;
+      if (!problem.rhs(k, l.points[k](j), z.segment(l.offset[k] + d * j, d), P, f, nullptr, nullptr, error))
+        return false;
+      F[k].col(j) = f;
+    }
+  }
+  return true;
+}
+
+std::string point_unknown_name(const Mpbvp& problem, const PointLayout& l, int i, const char* what) {
+  const int end = l.size - problem.num_parameters();
+  if (i >= end) return "";
+  for (int k = problem.num_phases() - 1; k >= 0; --k) {
+    if (i >= l.offset[k]) {
+      const int d = problem.dimension(k);
+      return problem.component_name(k, (i - l.offset[k]) % d) + " at " + what + " " +
+             std::to_string((i - l.offset[k]) / d) + " of phase " + std::to_string(k);
+    }
+  }
+  return "";
+}
+
+}  // namespace libopt::collocation

@@ -1,0 +1,31 @@
+#pragma once
+// The unknowns of a collocation system as values at points: z holds y of
+// phase k at its points (in τ order) from offset[k], then the parameters.
+// Shared by the three-stage system (points = mesh nodes) and the
+// stage systems (points = nodes and interior stages).
+#include <string>
+#include <vector>
+
+#include "libopt/mpbvp.h"
+
+namespace libopt::collocation {
+
+struct PointLayout {
+  std::vector<Eigen::VectorXd> points;  // per phase
+  std::vector<int> offset;              // first unknown of each phase
+  int size = 0;                         // all unknowns, parameters included
+};
+
+// Lays out `points` for `problem` (offsets and size).
+PointLayout lay_out(const Mpbvp& problem, std::vector<Eigen::VectorXd> points);
+// s (any mesh, interpolated piecewise linearly) at the layout's points.
+Eigen::VectorXd pack(const Mpbvp& problem, const PointLayout& layout, const MpbvpSolution& s);
+// z as a solution on the layout's points.
+MpbvpSolution unpack(const Mpbvp& problem, const PointLayout& layout, const Eigen::VectorXd& z);
+// F at every point of every phase; counts the evaluations.
+bool slopes(const Mpbvp& problem, const PointLayout& layout, const Eigen::VectorXd& z,
+            std::vector<Eigen::MatrixXd>& F, int* evaluations, std::string* error);
+// "y[i] at node j of phase k" for unknown i, or "" beyond the points.
+std::string point_unknown_name(const Mpbvp& problem, const PointLayout& layout, int i, const char* what);
+
+}  // namespace libopt::collocation
