@@ -1,0 +1,44 @@
+#pragma once
+// One mesh pass of the collocation solve, per formula: the Newton system
+// on the mesh, the defect per interval of its converged solution, the
+// refined meshes and the solution carried onto them by the formula's
+// interpolant. solve_collocation (collocation.cc) runs the passes.
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "libopt/mpbvp.h"
+#include "libopt/solvers/newton.h"
+#include "lobatto.h"
+
+namespace libopt::collocation {
+
+// The defect of each interval, per phase, and the largest.
+struct MeshResiduals {
+  std::vector<Eigen::VectorXd> interval;  // per phase, per interval
+  double max = 0.0;
+};
+
+class MeshPass {
+ public:
+  virtual ~MeshPass() = default;
+  virtual NewtonSystem& system() = 0;
+  virtual Eigen::VectorXd pack(const MpbvpSolution& s) const = 0;
+  virtual MpbvpSolution unpack(const Eigen::VectorXd& z) const = 0;
+  // The defect of the converged z per interval (keeps the slopes for carry).
+  virtual bool residuals(const Eigen::VectorXd& z, MeshResiduals& out, std::string* error) = 0;
+  virtual std::vector<Eigen::VectorXd> refine(const MeshResiduals& res, double tol) const = 0;
+  // The solution on new meshes, by the scheme's interpolant.
+  virtual MpbvpSolution carry(const Eigen::VectorXd& z, const std::vector<Eigen::VectorXd>& meshes) const = 0;
+  virtual int rhs_evaluations() const = 0;
+  // Unknown points (nodes and stages) of these meshes, all phases.
+  virtual int points(const std::vector<Eigen::VectorXd>& meshes) const = 0;
+};
+
+// The three-stage formula with the midpoint eliminated (bvp4c).
+std::unique_ptr<MeshPass> make_simpson_pass(const Mpbvp& problem, const std::vector<Eigen::VectorXd>& meshes);
+// Lobatto IIIA with tableau.stages() = 4 or 5, the interior stages as unknowns.
+std::unique_ptr<MeshPass> make_stage_pass(const Mpbvp& problem, const LobattoTableau& tableau,
+                                          const std::vector<Eigen::VectorXd>& meshes);
+
+}  // namespace libopt::collocation
