@@ -56,6 +56,8 @@ void vls_thesis() {
   o.collocation.residual_tolerance = 1e-6;
   o.collocation.newton.max_iterations = 40;
   o.collocation.scheme = scheme();
+  if (std::getenv("PROFILE_VERBOSE"))
+    o.log = [](LogLevel, const std::string& line) { std::printf("  %s\n", line.c_str()); };
   const Guess guess = vls::cold_start_guess(c, problem);
   const SolveResult r = solve(problem, o, &guess);
   const auto& p = r.trajectory.phases.back();
