@@ -6,7 +6,6 @@
 #include <cstdio>
 #include <sstream>
 
-#include "libopt/control_rate.h"
 #include "libopt/problems/vls/guess.h"
 #include "libopt/reachability.h"
 #include "libopt/relaxation.h"
@@ -292,6 +291,7 @@ void minimum_peak_dynamic_pressure(const Configuration& c, const SolveOptions& o
   s.method = SolveMethod::kDirect;
   s.direct.mesh_refinement = false;
   s.direct.nodes = 21;  // the peak to a few per cent is the evidence, not the trajectory
+  s.control_rate_weights.clear();  // likewise: a ringing control does not change the peak much
   const Guess guess = vls::cold_start_guess(c, relaxed, o.guess_nodes);
   say(o, "dynamic-pressure cap: minimum-violation solve for the smallest achievable peak");
   const libopt::SolveResult r = libopt::solve(relaxed, s, &guess);
@@ -329,40 +329,6 @@ bool cap_not_met(const SolveOptions& o, const libopt::SolveResult& r) {
          first.status != Status::kInvalidInput && first.status != Status::kUserAbort;
 }
 
-// Weights of the pitch-rate penalty, in order (each solve warm-started
-// from the last verified one): the answer is the last verified solve.
-constexpr double kPitchRateWeights[] = {1e-2, 1e-3};
-
-// A capped optimum whose pitch rings on the constrained arc (it then fails
-// the re-simulation): the rate form of the capped phases
-// (libopt::with_control_rates: β a state, its rate the control, weight ·
-// (dβ/dt)² added to the cost), with mesh refinement, warm-started from the
-// ringing solution (smoothed). Returns the rate form's last verified solve
-// with its trajectory back on `problem` (β as the control), or `plain`.
-libopt::SolveResult pitch_rate_solve(const OcpProblem& problem, const libopt::SolveOptions& s,
-                                     const libopt::SolveResult& plain, double* weight, AscentResult* out) {
-  std::vector<int> control(problem.num_phases(), -1);
-  for (int k = 0; k < problem.num_phases(); ++k)
-    if (problem.phase(k).num_path_constraints() > 0) control[k] = 0;
-  libopt::SolveOptions rs = s;
-  rs.method = SolveMethod::kDirect;
-  rs.direct.mesh_refinement = true;
-  Guess guess = to_control_rate_guess(problem, control, to_guess(problem, plain.trajectory));
-  libopt::SolveResult best = plain;
-  for (double w : kPitchRateWeights) {
-    const OcpProblem rate_form = with_control_rates(problem, control, w);
-    libopt::SolveResult r = libopt::solve(rate_form, rs, &guess);
-    count(r, out);
-    if (!r.verified) break;
-    guess = to_guess(rate_form, r.trajectory);
-    r.trajectory = from_control_rates(problem, control, r.trajectory);
-    evaluate_along(problem, &r.trajectory);  // H̃ and H̃_ββ of the statement itself
-    best = std::move(r);
-    *weight = w;
-  }
-  return best;
-}
-
 // The requested method's solve of `c`, as an AscentResult. A dynamic-
 // pressure cap is checked first: the smallest achievable peak takes
 // seconds, while the capped solve of a cap the vehicle cannot fly spends
@@ -384,12 +350,6 @@ AscentResult solve_as_requested(const Configuration& c, const SolveOptions& o, A
   count(r, &result);
   result.strategy = (result.cap.checked ? "minimum-violation solve (the cap can be flown), then " : "") +
                     strategy_of(r);
-  if (o.problem.max_dynamic_pressure_pa > 0 && r.method == "direct" && !r.verified && !r.trajectory.phases.empty()) {
-    double weight = 0.0;
-    r = pitch_rate_solve(problem, s, r, &weight, &result);
-    if (weight > 0)
-      result.strategy += fmt(", then the pitch-rate form of the capped phases (weight %.0e, refined mesh)", weight);
-  }
   if (cap_not_met(o, r)) {
     const std::string note = result.cap.status == Status::kConverged
                                  ? fmt(" (the minimum-violation solve finds a peak of %.0f Pa within the cap)",

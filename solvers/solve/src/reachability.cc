@@ -32,6 +32,9 @@ Reachability closest_reachable(const OcpProblem& problem, int event, const Solve
   SolveOptions s = options;
   s.method = SolveMethod::kDirect;
   s.verify.check_resimulation = false;
+  // The miss is the evidence, not the control: no control-rate re-solve of
+  // a ringing relaxed optimum (path constraints of the statement stay).
+  s.control_rate_weights.clear();
   Reachability out;
   // The relaxed statement has other multipliers and another NLP: only the
   // guess's states, controls, times and parameters carry over.

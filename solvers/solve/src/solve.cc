@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <cstdio>
 #include <memory>
 #include <mutex>
 #include <optional>
@@ -12,6 +13,7 @@
 #include "indirect_steps.h"
 #include "ipopt_lock.h"
 #include "libopt/arc_structure.h"
+#include "libopt/control_rate.h"
 #include "libopt/indirect.h"
 #include "libopt/parameter_analysis.h"
 #if LIBOPT_SOLVE_HAS_DIRECT && LIBOPT_SOLVE_HAS_INDIRECT
@@ -57,13 +59,14 @@ struct DirectOutcome {
   OcpTrajectory trajectory;
 };
 
-DirectOutcome run_direct(const OcpProblem& stated, const Guess& guess, Run& run, const std::string& label) {
+DirectOutcome run_direct(const OcpProblem& stated, const Guess& guess, Run& run, const std::string& label,
+                         const DirectOptions* options = nullptr) {
   const auto t0 = Clock::now();
   DirectOutcome out;
   // Free parameters (and free times) start from the guess's values.
   const OcpProblem problem = guess.apply_to(stated);
   const std::vector<StateGuess> states = with_fitted_controls(problem, guess).state_guesses();
-  DirectOptions o = run.options().direct;
+  DirectOptions o = options ? *options : run.options().direct;
   if (!o.log) o.log = run.options().log;
   {
     std::lock_guard<std::mutex> lock(ipopt_mutex());
@@ -279,6 +282,69 @@ bool multi_arc(const OcpProblem& stated, const DirectOutcome& d, Attempts& a) {
 }
 #endif
 
+#if LIBOPT_SOLVE_HAS_DIRECT
+// Σ over the rated phases of weight ∫ w² dt (trapezoid over the points) on
+// a trajectory of the rate form: the part of its objective the statement
+// does not have.
+double rate_penalty(const std::vector<int>& control, double weight, const OcpTrajectory& t) {
+  double total = 0.0;
+  for (size_t k = 0; k < control.size() && k < t.phases.size(); ++k) {
+    if (control[k] < 0) continue;
+    const PhaseTrajectory& p = t.phases[k];
+    for (Eigen::Index j = 0; j + 1 < p.t.size(); ++j) {
+      const double a = p.u(control[k], j), b = p.u(control[k], j + 1);
+      total += weight * 0.5 * (a * a + b * b) * (p.t(j + 1) - p.t(j));
+    }
+  }
+  return total;
+}
+
+// SolveOptions::control_rate_weights: the control-rate form of the
+// path-constrained phases, from the unverified direct optimum d. True when
+// one of its solves verified (then offered as the answer).
+bool control_rate_form(const OcpProblem& stated, const DirectOutcome& d, const ArcStructure* structure, Attempts& a) {
+  Run& run = a.run;
+  const std::vector<double>& weights = run.options().control_rate_weights;
+  if (weights.empty() || d.trajectory.phases.empty() || run.cancelled()) return false;
+  std::vector<int> control(stated.num_phases(), -1);
+  std::string rated;
+  for (int k = 0; k < stated.num_phases(); ++k) {
+    if (stated.phase(k).num_path_constraints() == 0 || stated.num_controls(k) == 0) continue;
+    control[k] = 0;
+    if (structure)
+      for (const ControlArcs& c : structure->controls)
+        if (c.phase == k && c.ringing) {
+          control[k] = c.control;
+          break;
+        }
+    rated += (rated.empty() ? "" : ", ") + std::string("phase ") + std::to_string(k) + " " + stated.control_name(k, control[k]);
+  }
+  if (rated.empty()) return false;
+  if (!run.say("control-rate form", "the direct optimum is not verified; its path-constrained phases' controls (" +
+                                        rated + ") become states driven by their rates"))
+    return false;
+  Guess guess = to_control_rate_guess(stated, control, to_guess(stated, d.trajectory));
+  DirectOptions o = run.options().direct;
+  o.mesh_refinement = true;
+  bool verified = false;
+  for (double w : weights) {
+    if (run.cancelled()) break;
+    const OcpProblem rate_form = with_control_rates(stated, control, w);
+    char label[96];
+    std::snprintf(label, sizeof label, "direct (control-rate form, weight %.3g)", w);
+    const DirectOutcome r = run_direct(rate_form, guess, run, label, &o);
+    if (r.result.status != Status::kConverged) break;
+    guess = to_guess(rate_form, r.trajectory);
+    OcpTrajectory back = from_control_rates(stated, control, r.trajectory);
+    evaluate_along(stated, &back);
+    const double objective = r.result.summary.objective - rate_penalty(control, w, r.trajectory);
+    if (!a.offer("direct (control-rate form)", std::move(back), objective)) break;
+    verified = true;
+  }
+  return verified;
+}
+#endif
+
 void run_strategy(const OcpProblem& stated, const Guess& guess, Attempts& a) {
   Run& run = a.run;
   const SolveMethod method = run.options().method;
@@ -345,8 +411,10 @@ void run_strategy(const OcpProblem& stated, const Guess& guess, Attempts& a) {
   }
   if (!d || run.cancelled()) return;
   a.note(d->result.status, "direct: " + d->result.summary.message);
+  std::optional<ArcStructure> detected;
   try {
     const ArcStructure structure = detect_arc_structure(stated, d->trajectory);
+    detected = structure;
     a.arcs = structure.arcs();
     bool plain = !structure.ringing;
     for (const Arc& arc : a.arcs) plain = plain && arc.kind == ArcKind::kInterior;
@@ -396,7 +464,8 @@ void run_strategy(const OcpProblem& stated, const Guess& guess, Attempts& a) {
     if (run.cancelled()) return;
   }
 #endif
-  a.offer("direct", d->trajectory, d->result.summary.objective);
+  if (a.offer("direct", d->trajectory, d->result.summary.objective)) return;
+  control_rate_form(stated, *d, detected ? &*detected : nullptr, a);
 #else
   (void)stated;
   (void)guess;

@@ -3,6 +3,8 @@
 
 #include "libopt/solve.h"
 
+#include <cmath>
+
 namespace libopt {
 
 std::string to_string(SolveMethod method) {
@@ -38,6 +40,8 @@ bool SolveOptions::validate(std::string* why) const {
   };
   if (guess_points < 2) return fail("guess_points must be at least 2");
   if (max_homotopy_steps < 1) return fail("max_homotopy_steps must be at least 1");
+  for (double w : control_rate_weights)
+    if (!(w > 0.0 && std::isfinite(w))) return fail("control_rate_weights must be positive and finite");
   std::string w;
 #if __has_include("libopt/solvers/direct.h")
   if (!direct.validate(&w)) return fail("direct: " + w);

@@ -84,15 +84,16 @@ TEST_CASE("vls_ascent: a 1 Pa dynamic-pressure cap exits 3 with the smallest ach
   CHECK(f.at("min_peak_dynamic_pressure_pa").get<double>() == Approx(23119.9).epsilon(1e-4));
 }
 
-// About a minute (Release): the capped solve rings, then the pitch-rate
-// form of the capped phases at weights 1e-2 and 1e-3 with mesh refinement.
+// About a minute (Release): the capped solve rings, then libopt::solve's
+// control-rate form of the capped phases (SolveOptions::
+// control_rate_weights 1e-2, 1e-3) with mesh refinement.
 TEST_CASE("vls_ascent: a 45 kPa cap is verified, its peak on the dense re-simulation within 0.1 %", "[.][slow]") {
   const nlohmann::json s = capped_run("q45", 45000.0, 0);
   CHECK(s.at("status") == "converged");
   CHECK(s.at("max_dynamic_pressure_pa").get<double>() <= 45000.0 * 1.001);
   // Measured: t_f = 330.51088 s, m_f = 2822.7824 kg (weight 1e-3; 330.574 s at 1e-2).
   CHECK(s.at("final_time_s").get<double>() == Approx(330.51088).epsilon(1e-6));
-  CHECK(s.at("strategy").get<std::string>().find("pitch-rate form") != std::string::npos);
+  CHECK(s.at("strategy").get<std::string>().find("control-rate form, weight 0.001") != std::string::npos);
 }
 
 TEST_CASE("vls_ascent rejects bad input with exit code 2 and writes nothing") {

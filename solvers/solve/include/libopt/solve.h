@@ -106,6 +106,17 @@ struct SolveOptions {
 #if __has_include("libopt/solvers/shooting.h")
   ShootingOptions shooting;
 #endif
+  // A direct optimum that fails verification on a problem with path
+  // constraints (typically a control ringing node to node on a constrained
+  // arc, so that its re-simulation drifts off) is solved again in the
+  // control-rate form of its path-constrained phases (control_rate.h: the
+  // ringing control, else the first, becomes a state driven by its rate,
+  // with weight · rate² added to the running cost), from the ringing
+  // solution smoothed, with mesh refinement, at each weight in turn, each
+  // warm-started from the last. The last verified one is the answer, mapped
+  // back to the statement (method "direct (control-rate form)"; objective
+  // J as stated, the penalty taken off). Its bias is O(weight). Empty: off.
+  std::vector<double> control_rate_weights = {1e-2, 1e-3};
   // Continuation along the homotopy parameter (kAuto's fallback).
   bool homotopy_fallback = true;
   int max_homotopy_steps = 60;
