@@ -83,7 +83,14 @@ int main() {
   const auto& y = r.solution.phases[0].y;
   const double r_final = y(0, y.cols() - 1);
   std::cout << "libopt consumer: " << libopt::to_string(r.summary.status) << ", r(t_f) = " << r_final << "\n";
-  const bool orbit_ok = r.summary.status == libopt::Status::kConverged && std::abs(r_final - 1.5252777) < 1e-5;
+  bool orbit_ok = r.summary.status == libopt::Status::kConverged && std::abs(r_final - 1.5252777) < 1e-5;
+  // The same with the five-stage formula: fewer points, the same answer.
+  options.scheme = libopt::CollocationScheme::kLobatto5;
+  const libopt::CollocationResult r5 = libopt::solve_collocation(bvp, bvp.make_guess({guess}), options);
+  const auto& y5 = r5.solution.phases[0].y;
+  std::cout << "  five-stage Lobatto: " << r5.summary.brief_report() << "\n";
+  orbit_ok = orbit_ok && r5.summary.status == libopt::Status::kConverged &&
+             std::abs(y5(0, y5.cols() - 1) - r_final) < 1e-6 && r5.summary.mesh_points < r.summary.mesh_points;
 
   const libopt::OcpProblem launch = flat_earth_launch();
   const libopt::SolveResult one_call = libopt::solve(launch);
@@ -93,7 +100,24 @@ int main() {
   std::cout << "flat-Earth launch: " << one_call.brief_report() << "\n  direct alone: " << direct.brief_report()
             << "\n";
   if (!one_call.verified) std::cout << one_call.full_report();
-  const bool launch_ok = one_call.verified && direct.verified &&
-                         std::abs(one_call.objective - direct.objective) < 1e-6 * one_call.objective;
+  // A guess of states alone (a straight climb): the direct path starts from
+  // controls fitted to them (libopt::with_fitted_controls).
+  libopt::Guess states_only;
+  states_only.event_times = Eigen::Vector2d(0.0, 1.0);
+  libopt::GuessPhase climb;
+  climb.tau = Eigen::VectorXd::LinSpaced(11, 0.0, 1.0);
+  climb.x.resize(4, 11);
+  for (int j = 0; j < 11; ++j) {
+    const double s = climb.tau(j);
+    climb.x.col(j) << 0.5 * s * s, 0.2 * s, s, 0.0;
+  }
+  states_only.phases = {climb};
+  const libopt::Guess fitted = libopt::with_fitted_controls(launch, states_only);
+  const libopt::SolveResult from_states = libopt::solve(launch, direct_only, &states_only);
+  std::cout << "  from a states-only guess: " << from_states.brief_report() << " (fitted theta at t = 0: "
+            << fitted.phases[0].u(0, 0) << ")\n";
+  const bool launch_ok = one_call.verified && direct.verified && from_states.verified &&
+                         std::abs(one_call.objective - direct.objective) < 1e-6 * one_call.objective &&
+                         std::abs(from_states.objective - direct.objective) < 1e-6 * one_call.objective;
   return orbit_ok && launch_ok ? 0 : 1;
 }
