@@ -122,24 +122,12 @@ bool CollocationSystem::evaluate(const Eigen::VectorXd& z, Eigen::VectorXd& R, T
 
 std::string CollocationSystem::equation_name(int i) const {
   if (i >= boundary_offset_) return "boundary condition: " + problem_.residual_name(i - boundary_offset_);
-  int row = 0;
-  for (int k = 0; k < problem_.num_phases(); ++k) {
-    const int d = problem_.dimension(k);
-    const int rows = d * (static_cast<int>(meshes_[k].size()) - 1);
-    if (i < row + rows) {
-      const int interval = (i - row) / d, comp = (i - row) % d;
-      return "collocation, phase " + std::to_string(k) + " interval " + std::to_string(interval) +
-             ", " + problem_.component_name(k, comp);
-    }
-    row += rows;
-  }
-  return NewtonSystem::equation_name(i);
+  int k, interval, comp;
+  if (!locate_row(problem_, layout_, i, &k, &interval, &comp)) return NewtonSystem::equation_name(i);
+  return "collocation, phase " + std::to_string(k) + " interval " + std::to_string(interval) + ", " +
+         problem_.component_name(k, comp);
 }
 
-std::string CollocationSystem::unknown_name(int i) const {
-  if (i >= p_offset_) return problem_.parameter_name(i - p_offset_);
-  const std::string name = point_unknown_name(problem_, layout_, i, "node");
-  return name.empty() ? NewtonSystem::unknown_name(i) : name;
-}
+std::string CollocationSystem::unknown_name(int i) const { return point_unknown_name(problem_, layout_, i, "node"); }
 
 }  // namespace libopt::collocation

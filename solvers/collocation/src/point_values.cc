@@ -58,7 +58,7 @@ bool slopes(const Mpbvp& problem, const PointLayout& l, const Eigen::VectorXd& z
 
 std::string point_unknown_name(const Mpbvp& problem, const PointLayout& l, int i, const char* what) {
   const int end = l.size - problem.num_parameters();
-  if (i >= end) return "";
+  if (i >= end) return problem.parameter_name(i - end);
   for (int k = problem.num_phases() - 1; k >= 0; --k) {
     if (i >= l.offset[k]) {
       const int d = problem.dimension(k);
@@ -67,6 +67,22 @@ std::string point_unknown_name(const Mpbvp& problem, const PointLayout& l, int i
     }
   }
   return "";
+}
+
+bool locate_row(const Mpbvp& problem, const PointLayout& l, int i, int* phase, int* group, int* component) {
+  int row = 0;
+  for (int k = 0; k < problem.num_phases(); ++k) {
+    const int d = problem.dimension(k);
+    const int rows = d * static_cast<int>(l.points[k].size() - 1);
+    if (i < row + rows) {
+      *phase = k;
+      *group = (i - row) / d;
+      *component = (i - row) % d;
+      return true;
+    }
+    row += rows;
+  }
+  return false;
 }
 
 }  // namespace libopt::collocation

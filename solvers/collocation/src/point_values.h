@@ -25,7 +25,12 @@ MpbvpSolution unpack(const Mpbvp& problem, const PointLayout& layout, const Eige
 // F at every point of every phase; counts the evaluations.
 bool slopes(const Mpbvp& problem, const PointLayout& layout, const Eigen::VectorXd& z,
             std::vector<Eigen::MatrixXd>& F, int* evaluations, std::string* error);
-// "y[i] at node j of phase k" for unknown i, or "" beyond the points.
+// "y[i] at node j of phase k" for unknown i (what = "node"), the
+// parameter's name beyond the points.
 std::string point_unknown_name(const Mpbvp& problem, const PointLayout& layout, int i, const char* what);
+// The collocation rows come d per point after the first, phase by phase:
+// row i's phase, its index among the phase's (points − 1) row groups and
+// its component. False for a row beyond them (a boundary condition).
+bool locate_row(const Mpbvp& problem, const PointLayout& layout, int i, int* phase, int* group, int* component);
 
 }  // namespace libopt::collocation

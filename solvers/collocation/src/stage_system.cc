@@ -175,24 +175,12 @@ std::vector<LocalBlock> StageSystem::local_blocks() const {
 std::string StageSystem::equation_name(int i) const {
   if (i >= boundary_offset_) return "boundary condition: " + problem_.residual_name(i - boundary_offset_);
   const int s = tableau_.stages();
-  int row = 0;
-  for (int k = 0; k < problem_.num_phases(); ++k) {
-    const int d = problem_.dimension(k);
-    const int rows = d * static_cast<int>(points_[k].size() - 1);
-    if (i < row + rows) {
-      const int local = (i - row) / d, comp = (i - row) % d;
-      return "collocation, phase " + std::to_string(k) + " interval " + std::to_string(local / (s - 1)) +
-             " stage " + std::to_string(local % (s - 1) + 1) + ", " + problem_.component_name(k, comp);
-    }
-    row += rows;
-  }
-  return NewtonSystem::equation_name(i);
+  int k, group, comp;
+  if (!locate_row(problem_, layout_, i, &k, &group, &comp)) return NewtonSystem::equation_name(i);
+  return "collocation, phase " + std::to_string(k) + " interval " + std::to_string(group / (s - 1)) + " stage " +
+         std::to_string(group % (s - 1) + 1) + ", " + problem_.component_name(k, comp);
 }
 
-std::string StageSystem::unknown_name(int i) const {
-  if (i >= p_offset_) return problem_.parameter_name(i - p_offset_);
-  const std::string name = point_unknown_name(problem_, layout_, i, "point");
-  return name.empty() ? NewtonSystem::unknown_name(i) : name;
-}
+std::string StageSystem::unknown_name(int i) const { return point_unknown_name(problem_, layout_, i, "point"); }
 
 }  // namespace libopt::collocation
