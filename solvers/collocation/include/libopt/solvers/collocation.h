@@ -23,7 +23,9 @@ namespace libopt {
 // interior stage values as unknowns (orders 6 and 8 at the interval ends,
 // the collocation polynomial's defect O(h⁴) / O(h⁵)): far fewer points for
 // the same tolerance on smooth problems. The returned solution then holds
-// every point (nodes and stages) as its mesh.
+// every point (nodes and stages) as its mesh; started again from it (a
+// continuation step), every point becomes an interval end, so the mesh
+// grows by s − 1 per restart: resample such a guess onto fewer points first.
 enum class CollocationScheme { kHermiteSimpson, kLobatto4, kLobatto5 };
 
 struct CollocationOptions {
