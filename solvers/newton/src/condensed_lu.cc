@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <string>
 
 #include <Eigen/LU>
 
@@ -29,6 +30,7 @@ struct CondensedLu::Impl {
   std::vector<Piece> pieces;
   Eigen::SparseMatrix<double> S;  // pattern fixed by analyze, values refilled
   int nnz = -1;                   // A's stored entries at analyze
+  bool valid = false;             // analyze succeeded (else message_ says why)
   SparseLu sparse;
   explicit Impl(SparseLuBackend backend) : sparse(backend) {}
 };
@@ -42,13 +44,31 @@ CondensedLu::~CondensedLu() = default;
 
 void CondensedLu::analyze(const Eigen::SparseMatrix<double>& a) {
   Impl& d = *impl_;
+  d.valid = false;
   d.n = static_cast<int>(a.rows());
   d.nnz = static_cast<int>(a.nonZeros());
+  if (a.cols() != a.rows()) {
+    message_ = "the matrix is not square";
+    return;
+  }
   d.col_block.assign(d.n, -1);
   d.row_block.assign(d.n, -1);
   for (int b = 0; b < static_cast<int>(d.blocks.size()); ++b) {
     const LocalBlock& k = d.blocks[b];
+    const bool inside = k.size > 0 && k.first_unknown >= 0 && k.first_equation >= 0 &&
+                        k.first_unknown <= d.n - k.size && k.first_equation <= d.n - k.size;
+    if (!inside) {
+      message_ = "local block " + std::to_string(b) + " lies outside the " + std::to_string(d.n) + " unknowns";
+      return;
+    }
     for (int i = 0; i < k.size; ++i) {
+      if (d.col_block[k.first_unknown + i] >= 0 || d.row_block[k.first_equation + i] >= 0) {
+        message_ = "local blocks " + std::to_string(d.col_block[k.first_unknown + i] >= 0
+                                                         ? d.col_block[k.first_unknown + i]
+                                                         : d.row_block[k.first_equation + i]) +
+                   " and " + std::to_string(b) + " overlap";
+        return;
+      }
       d.col_block[k.first_unknown + i] = b;
       d.row_block[k.first_equation + i] = b;
     }
@@ -150,11 +170,14 @@ void CondensedLu::analyze(const Eigen::SparseMatrix<double>& a) {
     p.A_gl.setZero(static_cast<Eigen::Index>(p.rows.size()), s);
   }
   d.sparse.analyze(d.S);
+  d.valid = true;
+  message_.clear();
 }
 
 bool CondensedLu::factorize(const Eigen::SparseMatrix<double>& a) {
   Impl& d = *impl_;
   if (static_cast<int>(a.rows()) != d.n || static_cast<int>(a.nonZeros()) != d.nnz) analyze(a);
+  if (!d.valid) return false;  // message_ says why
   for (Impl::Piece& p : d.pieces) {
     p.A_ll.setZero();
     p.A_lg.setZero();

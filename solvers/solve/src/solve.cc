@@ -283,17 +283,17 @@ bool multi_arc(const OcpProblem& stated, const DirectOutcome& d, Attempts& a) {
 #endif
 
 #if LIBOPT_SOLVE_HAS_DIRECT
-// Σ over the rated phases of weight ∫ w² dt (trapezoid over the points) on
-// a trajectory of the rate form: the part of its objective the statement
-// does not have.
+// Σ over the rated phases of weight ∫ w² dt on a direct trajectory of the
+// rate form (nodes and midpoints alternating): the part of its objective
+// the statement does not have, by the transcription's own Simpson rule.
 double rate_penalty(const std::vector<int>& control, double weight, const OcpTrajectory& t) {
   double total = 0.0;
   for (size_t k = 0; k < control.size() && k < t.phases.size(); ++k) {
     if (control[k] < 0) continue;
     const PhaseTrajectory& p = t.phases[k];
-    for (Eigen::Index j = 0; j + 1 < p.t.size(); ++j) {
-      const double a = p.u(control[k], j), b = p.u(control[k], j + 1);
-      total += weight * 0.5 * (a * a + b * b) * (p.t(j + 1) - p.t(j));
+    for (Eigen::Index j = 0; j + 2 < p.t.size(); j += 2) {
+      const double w0 = p.u(control[k], j), wm = p.u(control[k], j + 1), w1 = p.u(control[k], j + 2);
+      total += weight * (p.t(j + 2) - p.t(j)) / 6.0 * (w0 * w0 + 4.0 * wm * wm + w1 * w1);
     }
   }
   return total;

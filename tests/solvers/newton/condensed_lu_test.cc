@@ -93,3 +93,21 @@ TEST_CASE("condensed LU: a singular block and a misdeclared block are reported")
     CHECK_FALSE(lu.message().empty());
   }
 }
+
+TEST_CASE("condensed LU: blocks outside the matrix or overlapping are reported, not written out of range") {
+  const Blocked m = make_blocked(3, 5);
+  std::vector<LocalBlock> outside = m.blocks;
+  outside.back().first_unknown = static_cast<int>(m.a.rows()) - 1;
+  std::vector<LocalBlock> overlapping = m.blocks;
+  overlapping[1].first_unknown = overlapping[0].first_unknown + 1;
+  for (const auto& blocks : {outside, overlapping}) {
+    CondensedLu lu(blocks, SparseLuBackend::kKlu);
+    lu.analyze(m.a);
+    CHECK_FALSE(lu.factorize(m.a));
+    CHECK_FALSE(lu.message().empty());
+  }
+  CondensedLu lu(outside, SparseLuBackend::kKlu);
+  lu.analyze(m.a);
+  lu.factorize(m.a);
+  CHECK(lu.message().find("outside") != std::string::npos);
+}

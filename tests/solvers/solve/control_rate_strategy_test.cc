@@ -48,9 +48,9 @@ OcpProblem min_time_with_speed_limit() {
 // The plain direct optimum's control rings on the arc; its re-simulation
 // is off by 6.7e-4 of the state scale (over verify's 1e-4), so solve()
 // continues in the rate form, which verifies at both default weights.
-// Measured bias T − T*: 2.87e-2, 6.19e-3, 1.33e-3, 2.87e-4 at weights
-// 1e-2 … 1e-5: O(w^(2/3)) (the bang–arc corners smoothed over a time
-// ~ w^(1/3)), a factor 10^(2/3) ≈ 4.6 per decade.
+// Measured bias T − T*: 6.21e-3 at weight 1e-3, 2.89e-4 continued to 1e-5
+// (a factor 21.5 over two decades: O(w^(2/3)), the bang–arc corners
+// smoothed over a time ~ w^(1/3)).
 TEST_CASE("solve: a ringing path-constrained direct optimum is verified in the control-rate form",
           "[solve][control_rate]") {
   const OcpProblem problem = min_time_with_speed_limit();
@@ -65,13 +65,16 @@ TEST_CASE("solve: a ringing path-constrained direct optimum is verified in the c
   CHECK(r.steps[0].method == "direct");
   CHECK(r.steps[1].status == Status::kUnverified);  // the ringing optimum's verification
   // The answer at weight 1e-3, as stated (the penalty taken off).
-  CHECK(r.objective == Approx(3.6395238).epsilon(1e-6));
+  CHECK(r.objective == Approx(3.6395463).epsilon(1e-6));
   CHECK(r.objective > exact);
+  // J as stated is T itself: the penalty's removal checked against the final time.
+  const PhaseTrajectory& p = r.trajectory.phases.back();
+  CHECK(p.t(p.t.size() - 1) == Approx(r.objective).epsilon(1e-6));
   // Continued further, the bias falls as w^(2/3).
   o.control_rate_weights = {1e-2, 1e-3, 1e-4, 1e-5};
   const SolveResult fine = solve(problem, o);
   REQUIRE(fine.verified);
-  CHECK(fine.objective - exact == Approx(2.87e-4).epsilon(0.02));
+  CHECK(fine.objective - exact == Approx(2.887e-4).epsilon(0.02));
   // Off: the unverified direct optimum is the answer.
   o.control_rate_weights.clear();
   const SolveResult off = solve(problem, o);

@@ -34,6 +34,8 @@ class CondensedLu {
   CondensedLu(const CondensedLu&) = delete;
   CondensedLu& operator=(const CondensedLu&) = delete;
   // Index maps and per-block patterns; again only when the pattern changes.
+  // Blocks outside the matrix or overlapping each other are reported by
+  // the next factorize (false, with message()).
   void analyze(const Eigen::SparseMatrix<double>& a);
   // Dense block LUs and the sparse Schur complement's; false (with
   // message()) when a block or the complement is singular.
