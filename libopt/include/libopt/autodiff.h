@@ -1,6 +1,8 @@
 #pragma once
-// Scalar types for automatic differentiation (Eigen's forward-mode
-// AutoDiffScalar, nested for second derivatives, as Drake does).
+// Scalar types for automatic differentiation: Eigen's forward-mode
+// AutoDiffScalar for first derivatives, Jet2 (jet2.h: value, gradient and
+// packed Hessian) for second derivatives in fixed sizes, and AutoDiffScalar
+// nested in itself above them.
 //
 // Problem functions are written once as templates over the scalar type T and
 // are evaluated with T = double and with first- and second-order AD types.
@@ -14,14 +16,17 @@
 #include <Eigen/Core>
 #include <unsupported/Eigen/AutoDiff>
 
+#include "libopt/jet2.h"
+
 namespace libopt {
 
 // Fixed-size AD types: N derivative slots of which the first `count` are
-// seeded (the rest stay zero).
+// seeded (the rest stay zero). Second order: Jet2, several times faster than
+// AutoDiffScalar nested in itself (jet2.h says why).
 template <int N>
 using AdFixed1 = Eigen::AutoDiffScalar<Eigen::Matrix<double, N, 1>>;
 template <int N>
-using AdFixed2 = Eigen::AutoDiffScalar<Eigen::Matrix<AdFixed1<N>, N, 1>>;
+using AdFixed2 = Jet2<N>;
 
 // Dynamically sized AD types: the fallback above the largest fixed size.
 using AdDynDerivatives = Eigen::VectorXd;
@@ -44,7 +49,7 @@ namespace internal {
 template <class T>
 struct VecStorage {
   // AD vectors are handed out by the adapters from storage they reuse, so
-  // they are dynamic (an AdFixed2<24> is 5 kB: a fixed maximum would put
+  // they are dynamic (an AdFixed2<24> is 2.6 kB: a fixed maximum would put
   // hundreds of kB on the stack).
   static constexpr int capacity = Eigen::Dynamic;
 };
@@ -64,5 +69,7 @@ using Vec = Eigen::Matrix<T, Eigen::Dynamic, 1, 0, internal::VecStorage<T>::capa
 inline double value_of(double x) { return x; }
 template <class D>
 double value_of(const Eigen::AutoDiffScalar<D>& x) { return value_of(x.value()); }
+template <int N>
+double value_of(const Jet2<N>& x) { return x.value(); }
 
 }  // namespace libopt

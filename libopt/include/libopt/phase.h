@@ -140,27 +140,26 @@ void seed(AdFixed1<N>& s, double v, int index, int) {
   if (index >= 0) s.derivatives()(index) = 1.0;
 }
 template <int N>
-void seed(AdFixed2<N>& s, double v, int index, int count) {
-  seed<N>(s.value(), v, index, count);
-  for (int j = 0; j < N; ++j) seed<N>(s.derivatives()(j), j == index ? 1.0 : 0.0, -1, count);
+void seed(AdFixed2<N>& s, double v, int index, int) {
+  s = AdFixed2<N>::variable(v, index);
 }
 template <int N>
 double ad_value(const AdFixed1<N>& s) { return s.value(); }
 template <int N>
-double ad_value(const AdFixed2<N>& s) { return s.value().value(); }
+double ad_value(const AdFixed2<N>& s) { return s.value(); }
 template <int N>
 void ad_gradient(const AdFixed1<N>& s, int count, double* row) {
   for (int j = 0; j < count; ++j) row[j] = s.derivatives()(j);
 }
 template <int N>
 void ad_gradient(const AdFixed2<N>& s, int count, double* row) {
-  ad_gradient<N>(s.value(), count, row);
+  for (int j = 0; j < count; ++j) row[j] = s.gradient(j);
 }
 template <int N>
 void ad_hessian(const AdFixed2<N>& s, int count, Eigen::MatrixXd& h) {
   h.resize(count, count);
-  for (int i = 0; i < count; ++i)
-    for (int j = 0; j < count; ++j) h(i, j) = s.derivatives()(i).derivatives()(j);
+  for (int j = 0; j < count; ++j)
+    for (int i = 0; i <= j; ++i) h(i, j) = h(j, i) = s.hessian(i, j);
 }
 template <int N>
 void normalize(AdFixed1<N>&, int) {}
@@ -235,9 +234,13 @@ struct AdScratch {
   }
 };
 
-// Second-order scalar types have AD scalars as derivative entries.
+// Second-order scalar types: Jet2, or AD scalars as derivative entries.
 template <class S>
-inline constexpr bool kSecondOrder = !std::is_same_v<typename S::DerType::Scalar, double>;
+struct IsSecondOrder : std::bool_constant<!std::is_same_v<typename S::DerType::Scalar, double>> {};
+template <int N>
+struct IsSecondOrder<Jet2<N>> : std::true_type {};
+template <class S>
+inline constexpr bool kSecondOrder = IsSecondOrder<S>::value;
 
 }  // namespace internal
 

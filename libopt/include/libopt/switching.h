@@ -163,9 +163,9 @@ class SwitchingPhaseAdapter final : public PhaseModel, public SwitchingModel {
     }
     const S2 ts = t + s;
     const S2 Sv = internal::switching_value(phase_, control, lo, hi, ts, xs, ls, u, p);
-    out->S = Sv.value().value();
-    out->S1 = Sv.value().derivatives()(0);
-    out->S2 = Sv.derivatives()(0).derivatives()(0);
+    out->S = Sv.value();
+    out->S1 = Sv.gradient(0);
+    out->S2 = Sv.hessian(0, 0);
     if (!std::isfinite(out->S) || !std::isfinite(out->S1) || !std::isfinite(out->S2)) {
       if (error) *error = "switching-function derivatives are not finite";
       return false;

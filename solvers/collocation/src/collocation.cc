@@ -124,6 +124,9 @@ CollocationResult solve_collocation(const Mpbvp& problem, const MpbvpSolution& g
     sum.rhs_evaluations += mesh->rhs_evaluations();
     if (!estimated) return finish(Status::kNanDetected, "residual estimate failed: " + why);
     sum.max_residual = res.max;
+    log_if(options.newton.log, LogLevel::kDebug,
+           "mesh pass " + std::to_string(pass) + ": " + std::to_string(sum.mesh_points) + " points, " +
+               std::to_string(ns.iterations) + " Newton iterations, residual " + sci(res.max));
     if (res.max <= options.residual_tolerance) {
       return finish(Status::kConverged, "converged: residual " + sci(res.max) +
                                             " <= " + sci(options.residual_tolerance));

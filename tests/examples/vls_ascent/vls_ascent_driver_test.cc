@@ -71,17 +71,18 @@ TEST_CASE("vls_ascent: the nominal vehicle exits 3 with the evidence in the summ
 }
 
 // The cap is checked before the capped solve: the minimum-violation solve
-// alone, 9 s (Release).
+// alone, 16 s (Release).
 TEST_CASE("vls_ascent: a 1 Pa dynamic-pressure cap exits 3 with the smallest achievable peak") {
   const nlohmann::json s = capped_run("q1", 1.0, 3);
   CHECK(s.at("status") == "infeasible");
   const auto& f = s.at("infeasible");
   CHECK(f.at("status") == "converged");
-  // Measured 23119.9 Pa (21-node minimum-violation solve from the cold
-  // start, its controls fitted to the guessed states: with_fitted_controls;
-  // 23231 Pa from controls at the middle of their bounds, a local minimum
-  // 0.5 % higher).
-  CHECK(f.at("min_peak_dynamic_pressure_pa").get<double>() == Approx(23119.9).epsilon(1e-4));
+  // Measured 23227.4 Pa (21-node minimum-violation solve from the cold
+  // start, its controls fitted to the guessed states). A local minimum
+  // whose basin turns on rounding: 23119.9 Pa with the nested
+  // AutoDiffScalar's second derivatives (equal to Jet2's to rounding),
+  // 23231 Pa with the controls at the middle of their bounds.
+  CHECK(f.at("min_peak_dynamic_pressure_pa").get<double>() == Approx(23227.4).epsilon(1e-4));
 }
 
 // About a minute (Release): the capped solve rings, then libopt::solve's
