@@ -169,7 +169,7 @@ void normalize(AdFixed2<N>&, int) {}
 // The largest fixed-size AD class compiled for a user type: 8 variables
 // unless the type declares `static constexpr int kMaxAdVariables = N;`
 // (e.g. 16 or 24 for a 3-D phase). Every class is a full instantiation of
-// the user's functions with nested AD types, so only the ones a statement
+// the user's functions with AD types (first order and Jet2), so only the ones a statement
 // can use are compiled: a phase of up to 8 variables costs the 1, 2 and 8
 // classes; a declared N adds one class of N; above the largest compiled
 // class the dynamically sized type serves any size (no cap, slower).

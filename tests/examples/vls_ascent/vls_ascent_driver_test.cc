@@ -80,7 +80,8 @@ TEST_CASE("vls_ascent: a 1 Pa dynamic-pressure cap exits 3 with the smallest ach
   // Measured 23227.4 Pa (21-node minimum-violation solve from the cold
   // start, its controls fitted to the guessed states). A local minimum
   // whose basin turns on rounding: 23119.9 Pa with the nested
-  // AutoDiffScalar's second derivatives (equal to Jet2's to rounding),
+  // AutoDiffScalar's second derivatives (both agree with finite
+  // differences to 2.4e-10 on the VLS phases),
   // 23231 Pa with the controls at the middle of their bounds.
   CHECK(f.at("min_peak_dynamic_pressure_pa").get<double>() == Approx(23227.4).epsilon(1e-4));
 }
