@@ -43,6 +43,8 @@ bool DirectOptions::validate(std::string* why) const {
     return fail("corner_resolution must be in (0, 1]");
   if (!(std::isfinite(active_tolerance) && active_tolerance >= 0))
     return fail("active_tolerance must be non-negative");
+  if (!(std::isfinite(max_barrier_parameter) && max_barrier_parameter >= 0))
+    return fail("max_barrier_parameter must be non-negative (0: Ipopt's default)");
   if (print_level < 0 || print_level > 12) return fail("print_level must be in 0..12");
   return true;
 }

@@ -260,6 +260,7 @@ IpoptRun run_ipopt_untimed(const Transcription& nlp, const Eigen::VectorXd& star
   opt->SetIntegerValue("max_iter", options.max_iterations);
   opt->SetStringValue("hessian_approximation", options.exact_hessian ? "exact" : "limited-memory");
   opt->SetStringValue("mu_strategy", "adaptive");
+  if (options.max_barrier_parameter > 0) opt->SetNumericValue("mu_max", options.max_barrier_parameter);
   opt->SetIntegerValue("mumps_mem_percent", 100);
   // Ipopt's default is at least one iterative-refinement step per linear
   // solve (a MUMPS solve each); the residual test (residual_ratio_max)

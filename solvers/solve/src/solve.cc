@@ -299,6 +299,10 @@ double rate_penalty(const std::vector<int>& control, double weight, const OcpTra
   return total;
 }
 
+// Ipopt's largest barrier parameter for a solve that starts from a
+// solution of a neighbouring problem (DirectOptions::max_barrier_parameter).
+constexpr double kNearSolutionBarrier = 1e-3;
+
 // SolveOptions::control_rate_weights: the control-rate form of the
 // path-constrained phases, from the unverified direct optimum d. True when
 // one of its solves verified (then offered as the answer).
@@ -326,6 +330,13 @@ bool control_rate_form(const OcpProblem& stated, const DirectOutcome& d, const A
   Guess guess = to_control_rate_guess(stated, control, to_guess(stated, d.trajectory));
   DirectOptions o = run.options().direct;
   o.mesh_refinement = true;
+  // Each solve starts next to a solution (of the stated problem, then of
+  // the last weight): a small barrier keeps it there. With Ipopt's own
+  // bound the first steps of the VLS ascent's rate form under a q cap can
+  // leave for a distant local optimum or wander to the iteration limit,
+  // depending on rounding; capped at kNearSolutionBarrier it verified at
+  // every cap tried, 35 to 55 kPa (docs/vls-ascent.md).
+  if (!(o.max_barrier_parameter > 0)) o.max_barrier_parameter = kNearSolutionBarrier;
   bool verified = false;
   for (double w : weights) {
     if (run.cancelled()) break;

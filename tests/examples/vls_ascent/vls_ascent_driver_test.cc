@@ -86,15 +86,16 @@ TEST_CASE("vls_ascent: a 1 Pa dynamic-pressure cap exits 3 with the smallest ach
   CHECK(f.at("min_peak_dynamic_pressure_pa").get<double>() == Approx(23227.4).epsilon(1e-4));
 }
 
-// About a minute (Release): the capped solve rings, then libopt::solve's
+// About 40 s (Release): the capped solve rings, then libopt::solve's
 // control-rate form of the capped phases (SolveOptions::
-// control_rate_weights 1e-2, 1e-3) with mesh refinement.
+// control_rate_weights 1e-2, 1e-3) with mesh refinement, Ipopt's barrier
+// parameter capped at 1e-3 (it starts next to a solution).
 TEST_CASE("vls_ascent: a 45 kPa cap is verified, its peak on the dense re-simulation within 0.1 %", "[.][slow]") {
   const nlohmann::json s = capped_run("q45", 45000.0, 0);
   CHECK(s.at("status") == "converged");
   CHECK(s.at("max_dynamic_pressure_pa").get<double>() <= 45000.0 * 1.001);
-  // Measured: t_f = 330.51088 s, m_f = 2822.7824 kg (weight 1e-3; 330.574 s at 1e-2).
-  CHECK(s.at("final_time_s").get<double>() == Approx(330.51088).epsilon(1e-6));
+  // Measured: t_f = 330.50813 s, m_f = 2822.8374 kg (weight 1e-3), peak q 45000.16 Pa.
+  CHECK(s.at("final_time_s").get<double>() == Approx(330.50813).epsilon(1e-6));
   CHECK(s.at("strategy").get<std::string>().find("control-rate form, weight 0.001") != std::string::npos);
 }
 

@@ -113,7 +113,9 @@ struct SolveOptions {
   // ringing control, else the first, becomes a state driven by its rate,
   // with weight · rate² added to the running cost), from the ringing
   // solution smoothed, with mesh refinement, at each weight in turn, each
-  // warm-started from the last. The last verified one is the answer, mapped
+  // warm-started from the last, with Ipopt's barrier parameter capped at
+  // 1e-3 unless direct.max_barrier_parameter is set (each starts next to a
+  // solution). The last verified one is the answer, mapped
   // back to the statement (method "direct (control-rate form)"; objective
   // J as stated, the penalty taken off). Its bias is O(weight). Empty: off.
   std::vector<double> control_rate_weights = {1e-2, 1e-3};

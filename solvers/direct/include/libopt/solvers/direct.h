@@ -91,12 +91,20 @@ struct DirectOptions {
   // Newton). false: report kInfeasible at once (a caller that has its own
   // evidence for infeasibility, e.g. a minimum-violation solve, and a budget).
   bool retry_infeasible = true;
+  // Upper bound of Ipopt's barrier parameter μ (its mu_max); 0: Ipopt's
+  // own (1e5). For a start already near a solution, e.g. the converged
+  // solution of a neighbouring problem: Ipopt's adaptive μ rule may pick a
+  // μ of order one on the first iterations, and the barrier then pushes
+  // such a start far off (on a second-order state constraint, into a
+  // distant local optimum). libopt::solve's control-rate form uses 1e-3.
+  double max_barrier_parameter = 0.0;
   int print_level = 0;            // Ipopt print_level (0..12), sent to `log`
   LogCallback log;
   // Ipopt options by name (https://coin-or.github.io/Ipopt/OPTIONS.html),
   // applied after the ones this adapter sets, which are: tol and
   // constr_viol_tol = `tolerance`, max_iter = `max_iterations`,
   // hessian_approximation (exact | limited-memory), mu_strategy = adaptive,
+  // mu_max = `max_barrier_parameter` (when set),
   // mumps_mem_percent = 100, min_refinement_steps = 0, print_level = 0 and
   // sb = yes (output goes to `log`); after a mesh refinement
   // warm_start_init_point = yes with the warm_start_*_push/frac = 1e-9 and
