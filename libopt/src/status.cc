@@ -8,6 +8,7 @@ std::string to_string(Status status) {
     case Status::kMaxIterations: return "max_iterations";
     case Status::kSingularJacobian: return "singular_jacobian";
     case Status::kMeshLimit: return "mesh_limit";
+    case Status::kPrecisionLimit: return "precision_limit";
     case Status::kNanDetected: return "nan_detected";
     case Status::kEvaluationFailure: return "evaluation_failure";
     case Status::kIntegratorFailure: return "integrator_failure";

@@ -12,6 +12,8 @@ enum class Status {
   kMaxIterations,       // iteration limit reached before convergence
   kSingularJacobian,    // Newton matrix could not be factorised
   kMeshLimit,           // mesh refinement needed more points than allowed
+  kPrecisionLimit,      // the tolerance is below what rounding allows (every
+                        // part still over it sits at its rounding floor)
   kNanDetected,         // a user function returned NaN or Inf
   kEvaluationFailure,   // a problem function could not be evaluated (e.g. the
                         // control solve found no minimum of the Hamiltonian)

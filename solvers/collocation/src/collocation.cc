@@ -86,6 +86,7 @@ CollocationResult solve_collocation(const Mpbvp& problem, const MpbvpSolution& g
   const std::optional<LobattoTableau> tableau =
       stages > 3 ? std::optional<LobattoTableau>(stages) : std::nullopt;
 
+  MeshResiduals previous;  // of the last pass (none before the first)
   for (int pass = 0;; ++pass) {
     std::unique_ptr<MeshPass> mesh;
     if (tableau)
@@ -136,7 +137,15 @@ CollocationResult solve_collocation(const Mpbvp& problem, const MpbvpSolution& g
                     "residual " + sci(res.max) + " still above tolerance after " +
                         std::to_string(pass) + " mesh refinements");
     }
-    const std::vector<Eigen::VectorXd> refined = mesh->refine(res, options.residual_tolerance);
+    const std::vector<Eigen::VectorXd> refined =
+        mesh->refine(res, pass > 0 ? &previous : nullptr, options.residual_tolerance);
+    if (mesh->points(refined) == sum.mesh_points) {
+      return finish(Status::kPrecisionLimit,
+                    "residual " + sci(res.max) + " above tolerance " + sci(options.residual_tolerance) +
+                        ", but every interval over it is at its rounding floor (a finer mesh only raises "
+                        "the defect): the tolerance is below what double precision attains on this "
+                        "problem; loosen residual_tolerance");
+    }
     if (mesh->points(refined) > options.max_mesh_points) {
       return finish(Status::kMeshLimit,
                     "refinement needs " + std::to_string(mesh->points(refined)) +
@@ -146,6 +155,7 @@ CollocationResult solve_collocation(const Mpbvp& problem, const MpbvpSolution& g
     }
     current = mesh->carry(z, refined);
     meshes = refined;
+    previous = std::move(res);
     ++sum.refinements;
   }
 }

@@ -13,10 +13,14 @@
 
 namespace libopt::collocation {
 
-// The defect of each interval, per phase, and the largest.
+// The defect of each interval, per phase, and the largest; the mesh they
+// belong to; and the defect each interval's rounding alone would give
+// (empty where a formula does not estimate it).
 struct MeshResiduals {
   std::vector<Eigen::VectorXd> interval;  // per phase, per interval
   double max = 0.0;
+  std::vector<Eigen::VectorXd> tau;        // per phase, the mesh
+  std::vector<Eigen::VectorXd> rounding;   // per phase, per interval
 };
 
 class MeshPass {
@@ -27,7 +31,10 @@ class MeshPass {
   virtual MpbvpSolution unpack(const Eigen::VectorXd& z) const = 0;
   // The defect of the converged z per interval (keeps the slopes for carry).
   virtual bool residuals(const Eigen::VectorXd& z, MeshResiduals& out, std::string* error) = 0;
-  virtual std::vector<Eigen::VectorXd> refine(const MeshResiduals& res, double tol) const = 0;
+  // New meshes from this pass's defects and, when there was one, the
+  // previous pass's (to see how each interval's defect fell when cut).
+  virtual std::vector<Eigen::VectorXd> refine(const MeshResiduals& res, const MeshResiduals* previous,
+                                              double tol) const = 0;
   // The solution on new meshes, by the scheme's interpolant.
   virtual MpbvpSolution carry(const Eigen::VectorXd& z, const std::vector<Eigen::VectorXd>& meshes) const = 0;
   virtual int rhs_evaluations() const = 0;

@@ -1,4 +1,6 @@
 #include <algorithm>
+#include <cmath>
+#include <limits>
 
 #include "collocation_system.h"
 #include "hermite.h"
@@ -12,51 +14,118 @@ namespace {
 constexpr double kLobattoInner = 0.32732683535398857;  // sqrt(21)/14
 
 // Relative defect |S' − F(τ, S)| / (1 + |F|) per interval, max over the
-// two interior Lobatto points and the components.
+// two interior Lobatto points and the components; beside it the part of
+// that defect rounding alone makes: S' takes (y_b − y_a) · 6s(1 − s)/h, so
+// rounding of order ε (|y_a| + |y_b|) shows as that over h — a floor that
+// rises as intervals shrink.
 bool estimate_residuals(const Mpbvp& problem, const MpbvpSolution& s,
                         const std::vector<Eigen::MatrixXd>& F, MeshResiduals& out,
                         int* rhs_evaluations, std::string* error) {
+  constexpr double eps = std::numeric_limits<double>::epsilon();
   out.interval.resize(problem.num_phases());
+  out.rounding.resize(problem.num_phases());
+  out.tau.resize(problem.num_phases());
   out.max = 0.0;
   Eigen::VectorXd f;
   for (int k = 0; k < problem.num_phases(); ++k) {
     const auto& tau = s.phases[k].tau;
     const Eigen::Index M = tau.size();
+    out.tau[k] = tau;
     out.interval[k].resize(M - 1);
+    out.rounding[k].resize(M - 1);
     for (Eigen::Index i = 0; i + 1 < M; ++i) {
       const Eigen::VectorXd ya = s.phases[k].y.col(i), yb = s.phases[k].y.col(i + 1);
       const Eigen::VectorXd fa = F[k].col(i), fb = F[k].col(i + 1);
       const HermiteInterval cubic{ya, yb, fa, fb, tau(i + 1) - tau(i)};
-      double r = 0.0;
+      const Eigen::ArrayXd size = ya.array().abs() + yb.array().abs();
+      double r = 0.0, rounding = 0.0;
       for (double sgn : {-1.0, 1.0}) {
         const double sp = 0.5 + sgn * kLobattoInner;
         ++*rhs_evaluations;
         if (!problem.rhs(k, tau(i) + sp * cubic.h, cubic.value(sp), s.parameters, f, nullptr,
                          nullptr, error))
           return false;
-        const Eigen::ArrayXd defect = (cubic.slope(sp) - f).array().abs() / (1.0 + f.array().abs());
-        r = std::max(r, defect.maxCoeff());
+        const Eigen::ArrayXd scale = 1.0 + f.array().abs();
+        r = std::max(r, ((cubic.slope(sp) - f).array().abs() / scale).maxCoeff());
+        rounding = std::max(rounding, (eps * 6.0 * sp * (1.0 - sp) / cubic.h * size / scale).maxCoeff());
       }
       out.interval[k](i) = r;
+      out.rounding[k](i) = rounding;
       out.max = std::max(out.max, r);
     }
   }
   return true;
 }
 
+// The three-stage formula's defect falls as h³ once the mesh resolves the
+// solution; an interval whose defect was seen to fall at nearly that rate
+// when it was cut (kResolvedRate) is cut into as many parts as the rate
+// predicts for half the tolerance (at most kMostParts).
+constexpr double kOrder = 3.0;
+constexpr double kResolvedRate = 2.5;
+constexpr int kMostParts = 8;
+// An interval whose defect is within this factor of its rounding
+// estimate sits at its floor: cutting it raises the defect. (Measured on
+// the long-horizon LQ problem at 1e-9: at the floor the defect is 0.25 to
+// 0.7 times the estimate, and each further halving doubles both.)
+constexpr double kFloorFactor = 2.0;
+// A cut predicted by the rate keeps the rounding estimate at most this
+// share of the tolerance (the floor grows as 1/h).
+constexpr double kRoundingShare = 1e-1;
+
+// How many parts the interval i of phase k was cut into last pass, and its
+// defect then, from the previous pass's mesh (0 parts: no previous pass).
+struct Ancestry {
+  std::vector<Eigen::Index> parent;  // per interval of this mesh
+  std::vector<int> parts;            // per interval of the previous mesh
+};
+
+Ancestry ancestry(const Eigen::VectorXd& tau, const Eigen::VectorXd& before) {
+  Ancestry a;
+  a.parts.assign(static_cast<size_t>(before.size() - 1), 0);
+  Eigen::Index j = 0;
+  for (Eigen::Index i = 0; i + 1 < tau.size(); ++i) {
+    const double mid = 0.5 * (tau(i) + tau(i + 1));
+    while (j + 2 < before.size() && mid > before(j + 1)) ++j;
+    a.parent.push_back(j);
+    ++a.parts[static_cast<size_t>(j)];
+  }
+  return a;
+}
+
 // New meshes: intervals over tolerance split in two, or three when far
-// over. (Predicting the parts from the residual's h³ rate saves a pass or
-// two on smooth problems, but overshoots into the round-off floor of the
-// residual on stiff ones such as the long-horizon LQ problem.)
-std::vector<Eigen::VectorXd> refine_simpson(const MpbvpSolution& s, const MeshResiduals& res, double tol) {
+// over; or, where the defect is seen to fall at the formula's rate, into
+// the parts that rate predicts — unless rounding would then approach the
+// tolerance. An interval at its rounding floor is not cut at all (on the
+// long-horizon LQ problem at 1e-9, cutting one such interval pass after
+// pass doubled its defect each time, and the refinement ran away to the
+// mesh limit); when only such intervals are over the tolerance the mesh
+// comes back unchanged, and the solve ends at its precision limit.
+std::vector<Eigen::VectorXd> refine_simpson(const MeshResiduals& res, const MeshResiduals* previous, double tol) {
   std::vector<Eigen::VectorXd> meshes;
-  for (size_t k = 0; k < s.phases.size(); ++k) {
-    const auto& tau = s.phases[k].tau;
+  for (size_t k = 0; k < res.tau.size(); ++k) {
+    const auto& tau = res.tau[k];
+    const Ancestry a = previous ? ancestry(tau, previous->tau[k]) : Ancestry{};
     std::vector<double> t{tau(0)};
     for (Eigen::Index i = 0; i + 1 < tau.size(); ++i) {
       const double h = tau(i + 1) - tau(i);
       const double r = res.interval[k](i);
-      const int parts = r > 100.0 * tol ? 3 : r > tol ? 2 : 1;
+      int parts = r > 100.0 * tol ? 3 : r > tol ? 2 : 1;
+      if (r <= kFloorFactor * res.rounding[k](i)) parts = 1;
+      if (parts > 1 && previous) {
+        const Eigen::Index j = a.parent[static_cast<size_t>(i)];
+        const int cut = a.parts[static_cast<size_t>(j)];
+        const double before = previous->interval[k](j);
+        const double rate = cut > 1 ? std::log(before / r) / std::log(cut) : 0.0;
+        const double floor_after = res.rounding[k](i) / kRoundingShare;
+        if (rate >= kResolvedRate) {
+          const double order = std::min(rate, kOrder);
+          int predicted = static_cast<int>(std::ceil(std::pow(2.0 * r / tol, 1.0 / order)));
+          predicted = std::clamp(predicted, parts, kMostParts);
+          while (predicted > parts && predicted * floor_after > tol) --predicted;
+          parts = predicted;
+        }
+      }
       for (int p = 1; p < parts; ++p) t.push_back(tau(i) + h * p / parts);
       t.push_back(tau(i + 1));
     }
@@ -106,8 +175,9 @@ class SimpsonPass final : public MeshPass {
     return system_.node_slopes(z, F_, error) &&
            estimate_residuals(problem_, solution_, F_, out, &evaluations_, error);
   }
-  std::vector<Eigen::VectorXd> refine(const MeshResiduals& res, double tol) const override {
-    return refine_simpson(solution_, res, tol);
+  std::vector<Eigen::VectorXd> refine(const MeshResiduals& res, const MeshResiduals* previous,
+                                      double tol) const override {
+    return refine_simpson(res, previous, tol);
   }
   MpbvpSolution carry(const Eigen::VectorXd&, const std::vector<Eigen::VectorXd>& meshes) const override {
     return interpolate(solution_, F_, meshes);

@@ -44,7 +44,7 @@ class StagePass final : public MeshPass {
     }
     return true;
   }
-  std::vector<Eigen::VectorXd> refine(const MeshResiduals& res, double tol) const override {
+  std::vector<Eigen::VectorXd> refine(const MeshResiduals& res, const MeshResiduals*, double tol) const override {
     const double order = tableau_.stages();
     std::vector<Eigen::VectorXd> meshes;
     for (size_t k = 0; k < res.interval.size(); ++k) {

@@ -5,7 +5,12 @@
 // Reichelt), with
 //  - residual control: the interpolant's defect S' − F(τ, S) relative to
 //    1 + |F|, measured at the interior Lobatto points of every interval;
-//  - mesh refinement where that residual exceeds the tolerance;
+//  - mesh refinement where that residual exceeds the tolerance: split in
+//    two or three, or (once an interval's defect is seen to fall at the
+//    formula's rate) into the parts that rate predicts; an interval whose
+//    defect is at its rounding floor is not split, and when only such
+//    intervals are left over the tolerance the solve ends
+//    Status::kPrecisionLimit (the solution it has, and a message);
 //  - damped Newton on the sparse system, factorised by UMFPACK or KLU.
 
 #include <string>
