@@ -3,7 +3,6 @@
 
 #include <cmath>
 #include <limits>
-#include <sstream>
 #include <string>
 #include <vector>
 
@@ -152,7 +151,10 @@ TEST_CASE("direct: invalid options and guesses give kInvalidInput with a message
   CHECK(r.summary.message == "invalid options: max_barrier_parameter must be non-negative (0: Ipopt's default)");
 }
 
-TEST_CASE("direct: max_barrier_parameter reaches Ipopt as mu_max, and bounds the barrier of every iteration") {
+// Whether it helps is shown where it matters, the VLS ascent's q-capped
+// rate form (docs/vls-ascent.md); on this problem Ipopt's barrier stays
+// below 1e-6 after its first iteration either way.
+TEST_CASE("direct: max_barrier_parameter reaches Ipopt as mu_max") {
   DirectOptions options;
   options.nodes = 15;
   options.mesh_refinement = false;
@@ -163,21 +165,10 @@ TEST_CASE("direct: max_barrier_parameter reaches Ipopt as mu_max, and bounds the
   options.log = [&](LogLevel, const std::string& line) { lines.push_back(line); };
   const DirectResult r = solve_direct(orbit_raising::make_problem(), nullptr, options);
   REQUIRE(r.status == Status::kConverged);
-  std::string all;
-  for (const std::string& l : lines) all += l + "\n";
-  CHECK_THAT(all, Catch::Matches("(.|\n)*mu_max += 0\\.001(.|\n)*"));
-  // Ipopt's iteration lines: lg(mu) is the fifth column.
-  int iterations = 0;
-  std::istringstream in(all);
-  for (std::string line; std::getline(in, line);) {
-    std::istringstream fields(line);
-    std::string iter, objective, inf_pr, inf_du, lg_mu;
-    if (!(fields >> iter >> objective >> inf_pr >> inf_du >> lg_mu)) continue;
-    if (iter.find_first_not_of("0123456789r") != std::string::npos || objective == "objective") continue;
-    if (iterations++ == 0) continue;  // iteration 0: the start, before any barrier step
-    CHECK(std::stod(lg_mu) <= -3.0 + 1e-9);
-  }
-  CHECK(iterations == r.summary.iterations + 1);
+  bool listed = false;  // Ipopt's list of user-set options: "mu_max = 0.001"
+  for (const std::string& l : lines)
+    listed = listed || (l.find("mu_max") != std::string::npos && l.find("= 0.001") != std::string::npos);
+  CHECK(listed);
 }
 
 TEST_CASE("direct: a state guess is used, and Ipopt's output goes to the log callback only") {
