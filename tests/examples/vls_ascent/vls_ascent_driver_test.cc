@@ -86,11 +86,12 @@ TEST_CASE("vls_ascent: a 1 Pa dynamic-pressure cap exits 3 with the smallest ach
   CHECK(f.at("min_peak_dynamic_pressure_pa").get<double>() == Approx(23227.4).epsilon(1e-4));
 }
 
-// About 40 s (Release): the capped solve rings, then libopt::solve's
-// control-rate form of the capped phases (SolveOptions::
-// control_rate_weights 1e-2, 1e-3) with mesh refinement, Ipopt's barrier
-// parameter capped at 1e-3 (it starts next to a solution).
-TEST_CASE("vls_ascent: a 45 kPa cap is verified, its peak on the dense re-simulation within 0.1 %", "[.][slow]") {
+// About 40 s in Release, 2 min 10 s under ASan; it runs in CI because
+// this case once regressed unseen while hidden. The capped solve rings,
+// then libopt::solve's control-rate form of the capped phases
+// (SolveOptions::control_rate_weights 1e-2, 1e-3) with mesh refinement,
+// Ipopt's barrier parameter capped at 1e-3 (it starts next to a solution).
+TEST_CASE("vls_ascent: a 45 kPa cap is verified, its peak on the dense re-simulation within 0.1 %", "[slow]") {
   const nlohmann::json s = capped_run("q45", 45000.0, 0);
   CHECK(s.at("status") == "converged");
   CHECK(s.at("max_dynamic_pressure_pa").get<double>() <= 45000.0 * 1.001);
