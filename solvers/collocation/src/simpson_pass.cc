@@ -73,8 +73,8 @@ constexpr double kFloorFactor = 2.0;
 // share of the tolerance (the floor grows as 1/h).
 constexpr double kRoundingShare = 1e-1;
 
-// How many parts the interval i of phase k was cut into last pass, and its
-// defect then, from the previous pass's mesh (0 parts: no previous pass).
+// Where each interval of a mesh came from: the interval of the previous
+// pass's mesh it lies in, and into how many parts each of those was cut.
 struct Ancestry {
   std::vector<Eigen::Index> parent;  // per interval of this mesh
   std::vector<int> parts;            // per interval of the previous mesh
