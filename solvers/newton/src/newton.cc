@@ -9,6 +9,11 @@
 namespace libopt {
 namespace {
 
+// Chord steps after a full Newton step: at most this many, each while the
+// simplified correction falls to at most this fraction of the last one.
+constexpr int kChordSteps = 4;
+constexpr double kChordContraction = 0.1;
+
 double scaled_norm(const Eigen::VectorXd& d, const Eigen::VectorXd& z) {
   return (d.array().abs() / (1.0 + z.array().abs())).maxCoeff();
 }
@@ -135,12 +140,34 @@ NewtonSummary solve_newton(NewtonSystem& system, Eigen::VectorXd& z, const Newto
           // correction to first order (NLEQ-ERR's test): when it is below
           // the tolerance, the iteration has converged without the cost of
           // another Jacobian.
-          if (damping == 1.0 && norm_bar <= options.tolerance) {
-            s.correction_norm = norm_bar;
-            Eigen::Index w;
-            s.residual_norm = F_trial.cwiseAbs().maxCoeff(&w);
-            s.worst_equation = static_cast<int>(w);
-            return converge(simplified);
+          if (damping == 1.0) {
+            // Where the iteration contracts fast (the simplified correction
+            // a small fraction of the full one), further simplified steps on
+            // the same factorisation converge at that rate for the price of
+            // a residual each, not a Jacobian (NLEQ-ERR's chord steps).
+            Eigen::VectorXd bar = simplified;
+            double nb = norm_bar, previous = norm_dz;
+            for (int chord = 0; nb > options.tolerance && chord < kChordSteps &&
+                                nb <= kChordContraction * previous;
+                 ++chord) {
+              const Eigen::VectorXd z_chord = z + bar;
+              ++s.residual_evaluations;
+              if (!system.residual(z_chord, F_trial, &error) || !F_trial.allFinite()) break;
+              Eigen::VectorXd next = lu.solve(-F_trial);
+              const double nn = scaled_norm(next, z_chord);
+              if (!(nn <= kChordContraction * nb)) break;  // not contracting: a new Jacobian at z
+              z = z_chord;
+              previous = nb;
+              nb = nn;
+              bar = std::move(next);
+            }
+            if (nb <= options.tolerance) {
+              s.correction_norm = nb;
+              Eigen::Index w;
+              s.residual_norm = F_trial.cwiseAbs().maxCoeff(&w);
+              s.worst_equation = static_cast<int>(w);
+              return converge(bar);
+            }
           }
           accepted = true;
           break;

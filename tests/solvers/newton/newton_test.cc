@@ -58,8 +58,10 @@ TEST_CASE("newton: converges to the root with both linear solvers") {
     CHECK(F.cwiseAbs().maxCoeff() < 1e-12);
     CHECK(s.residual_norm < 1e-12);
     // Plain full-step Newton, which stops when its correction is below the
-    // tolerance, spends one Jacobian more: the one that only confirms
-    // convergence, which the simplified-correction test saves.
+    // tolerance, spends two Jacobians more: the one that only confirms
+    // convergence, which the simplified-correction test saves, and the one
+    // before it, which a chord step on the same factorisation replaces
+    // once the iteration contracts fast.
     Eigen::VectorXd w = Eigen::VectorXd::Constant(20, 3.0);
     int plain_jacobians = 0;
     for (;;) {
@@ -71,7 +73,7 @@ TEST_CASE("newton: converges to the root with both linear solvers") {
       if ((dw.array().abs() / (1.0 + w.array().abs())).maxCoeff() <= o.tolerance) break;
     }
     CHECK(s.iterations <= 8);
-    CHECK(s.jacobian_evaluations == plain_jacobians - 1);
+    CHECK(s.jacobian_evaluations == plain_jacobians - 2);
   }
 }
 
