@@ -91,8 +91,9 @@ TEST_CASE("three-stage collocation below its rounding floor ends at its precisio
   INFO(r.summary.full_report());
   CHECK(r.summary.status == Status::kPrecisionLimit);
   CHECK_THAT(r.summary.message, Catch::Contains("at its rounding floor") && Catch::Contains("loosen residual_tolerance"));
-  // Measured: 6285 points, residual 1.89e-9.
-  CHECK(r.summary.mesh_points < 7000);
-  CHECK(r.summary.max_residual < 3e-9);
+  // Measured (Release and ASan alike): 6285 points, residual 1.89e-9;
+  // the runaway this guards against reached 16910 points.
+  CHECK(r.summary.mesh_points == Approx(6285).margin(60));
+  CHECK(r.summary.max_residual == Approx(1.89e-9).epsilon(0.01));
   check_start(c, r.solution);
 }
