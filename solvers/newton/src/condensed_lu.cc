@@ -102,25 +102,33 @@ void CondensedLu::analyze(const Eigen::SparseMatrix<double>& a) {
       std::sort(v->begin(), v->end());
       v->erase(std::unique(v->begin(), v->end()), v->end());
     }
-  // S's pattern: the coupled part of A and every block's update, as
-  // (column, row) pairs sorted into compressed columns.
-  std::vector<std::pair<int, int>> entries;
-  for (int c = 0; c < d.n; ++c) {
-    if (d.col_block[c] >= 0) continue;
-    for (Eigen::SparseMatrix<double>::InnerIterator it(a, c); it; ++it)
-      if (d.row_block[it.row()] < 0) entries.emplace_back(d.reduced_col[c], d.reduced_row[it.row()]);
-  }
+  // S's pattern, column by column: the coupled rows of A's column and the
+  // rows of every block whose equations touch that column (a marker drops
+  // repeats; each column is then sorted). Counting, not a sort of all
+  // (column, row) pairs: on fine meshes those are 10⁵ and more.
+  std::vector<int> touch_outer(d.m + 1, 0);
   for (const Impl::Piece& p : d.pieces)
-    for (int c : p.cols)
-      for (int r : p.rows) entries.emplace_back(c, r);
-  std::sort(entries.begin(), entries.end());
-  entries.erase(std::unique(entries.begin(), entries.end()), entries.end());
-  std::vector<int> outer(d.m + 1, 0), inner(entries.size());
-  for (size_t e = 0; e < entries.size(); ++e) {
-    ++outer[entries[e].first + 1];
-    inner[e] = entries[e].second;
+    for (int c : p.cols) ++touch_outer[c + 1];
+  for (int c = 0; c < d.m; ++c) touch_outer[c + 1] += touch_outer[c];
+  std::vector<int> touch(touch_outer[d.m]), fill(touch_outer.begin(), touch_outer.end() - 1);
+  for (int b = 0; b < static_cast<int>(d.pieces.size()); ++b)
+    for (int c : d.pieces[b].cols) touch[fill[c]++] = b;
+  std::vector<int> outer(d.m + 1, 0), inner, mark(d.m, -1);
+  inner.reserve(static_cast<size_t>(d.nnz));
+  for (int cc = 0; cc < d.m; ++cc) {
+    const size_t start = inner.size();
+    auto keep = [&](int r) {
+      if (mark[r] == cc) return;
+      mark[r] = cc;
+      inner.push_back(r);
+    };
+    for (Eigen::SparseMatrix<double>::InnerIterator it(a, d.coupled_col[cc]); it; ++it)
+      if (d.row_block[it.row()] < 0) keep(d.reduced_row[it.row()]);
+    for (int t = touch_outer[cc]; t < touch_outer[cc + 1]; ++t)
+      for (int r : d.pieces[touch[t]].rows) keep(r);
+    std::sort(inner.begin() + static_cast<std::ptrdiff_t>(start), inner.end());
+    outer[cc + 1] = static_cast<int>(inner.size());
   }
-  for (int c = 0; c < d.m; ++c) outer[c + 1] += outer[c];
   d.S.resize(d.m, d.m);
   d.S.resizeNonZeros(static_cast<Eigen::Index>(inner.size()));
   std::copy(outer.begin(), outer.end(), d.S.outerIndexPtr());
@@ -163,8 +171,13 @@ void CondensedLu::analyze(const Eigen::SparseMatrix<double>& a) {
     Impl::Piece& p = d.pieces[b];
     const int s = d.blocks[b].size;
     p.slots.clear();
-    for (int c : p.cols)
-      for (int r : p.rows) p.slots.push_back(slot(r, c));  // column-major, as update
+    for (int c : p.cols) {  // column-major, as update; p.rows sorted, so is S's column
+      const int* at = inner.data() + outer[c];
+      for (int r : p.rows) {
+        while (*at < r) ++at;
+        p.slots.push_back(static_cast<int>(at - inner.data()));
+      }
+    }
     p.A_ll.setZero(s, s);
     p.A_lg.setZero(s, static_cast<Eigen::Index>(p.cols.size()));
     p.A_gl.setZero(static_cast<Eigen::Index>(p.rows.size()), s);
