@@ -13,8 +13,9 @@
 
 # Build order: a module may link only modules listed before it.
 set(LIBOPT_SOLVER_MODULES
-  riccati simulation nlopt newton collocation shooting continuation direct solve)
+  parallel riccati simulation nlopt newton collocation shooting continuation direct solve)
 
+set(_libopt_about_parallel "std::thread pool for parallel evaluation")
 set(_libopt_about_riccati "continuous-time LQR through SLICOT SB02OD")
 set(_libopt_about_simulation "ODE integration through SUNDIALS CVODES")
 set(_libopt_about_nlopt "small constrained NLPs through NLopt")
@@ -29,7 +30,8 @@ set(_libopt_about_solve "one-call strategy over the back-ends that are built")
 # collocation, shooting, continuation and simulation when they are built
 # and skips the others, so it needs none of them.)
 set(_libopt_needs_collocation newton)
-set(_libopt_needs_shooting newton)
+set(_libopt_needs_shooting newton parallel)
+set(_libopt_needs_direct parallel)
 
 # Third-party packages each module links, publicly or privately: the
 # libraries are static, so a consumer links the private ones too.
@@ -38,7 +40,8 @@ set(_libopt_packages_riccati SLICOT)
 set(_libopt_packages_simulation SUNDIALS)
 set(_libopt_packages_nlopt NLopt)
 set(_libopt_packages_newton SuiteSparse)
-set(_libopt_packages_shooting SUNDIALS Threads)
+set(_libopt_packages_parallel Threads)
+set(_libopt_packages_shooting SUNDIALS)
 set(_libopt_packages_direct Ipopt)
 set(_libopt_packages_solve nlohmann_json)
 

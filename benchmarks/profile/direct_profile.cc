@@ -1,5 +1,5 @@
 // Repeats the direct solve of one problem for profiling:
-//   direct_profile orbit|vls|vls3d [runs]
+//   direct_profile orbit|vls|vls3d|vls3d_4stage [runs]
 // and prints, per run, the wall time, the objective, Ipopt's counts and
 // where the direct solve's time went (DirectSummary's split).
 #include <chrono>
@@ -21,9 +21,11 @@ using namespace libopt;
 
 namespace {
 
-// PROFILE_PRINT_LEVEL=N: Ipopt's iteration log at print_level N (e.g. 5:
-// one line per iteration with the inertia corrections), on stdout.
-void ipopt_log(DirectOptions* o) {
+// PROFILE_THREADS=N: DirectOptions::threads. PROFILE_PRINT_LEVEL=N:
+// Ipopt's iteration log at print_level N (e.g. 5: one line per iteration
+// with the inertia corrections), on stdout.
+void profile_options(DirectOptions* o) {
+  if (std::getenv("PROFILE_THREADS")) o->threads = std::atoi(std::getenv("PROFILE_THREADS"));
   if (!std::getenv("PROFILE_PRINT_LEVEL")) return;
   o->print_level = std::atoi(std::getenv("PROFILE_PRINT_LEVEL"));
   o->log = [](LogLevel, const std::string& line) { std::printf("  %s\n", line.c_str()); };
@@ -43,7 +45,7 @@ void orbit() {
   if (std::getenv("PROFILE_NODES")) o.nodes = std::atoi(std::getenv("PROFILE_NODES"));
   if (std::getenv("PROFILE_VERBOSE"))
     o.log = [](LogLevel, const std::string& line) { std::printf("  %s\n", line.c_str()); };
-  ipopt_log(&o);
+  profile_options(&o);
   const DirectResult r = solve_direct(problem, &guess, o);
   const auto& x = r.phases.back().x;
   std::printf("orbit: %s r(tf) = %.10f, %d iterations, %d refinements, %d nodes, %.4f s "
@@ -76,17 +78,18 @@ void vls_thesis() {
   const Guess guess = vls::cold_start_guess(c, problem);
   SolveOptions o;
   o.method = SolveMethod::kDirect;
-  ipopt_log(&o.direct);
+  profile_options(&o.direct);
   const SolveResult r = solve(problem, o, &guess);
   const auto& p = r.trajectory.phases.back();
   std::printf("vls: %s m_f = %.7f, %d iterations, %.4f s (%s)\n", to_string(r.status).c_str(),
               p.x(4, p.x.cols() - 1), r.iterations(), r.wall_time_s, direct_split(r).c_str());
 }
 
-// The 3-D thesis ascent due east by the direct path from initial_guess_3d
-// (the harness's vls3d/direct row).
-void vls3d() {
-  const vls::Configuration c = vls::named_configuration("thesis");
+// A 3-D ascent due east by the direct path from initial_guess_3d: the
+// harness's vls3d/direct row (configuration `thesis`) or its
+// vls3d_4stage/direct row (`vls-4stage`).
+void vls3d(const std::string& configuration) {
+  const vls::Configuration c = vls::named_configuration(configuration);
   const double inclination = std::abs(vls::pad_latitude_rad(c)), radius = c.mission.target_radius_m;
   const OcpProblem problem = vls::make_problem_3d(c, vls::Ascent3dOptions{}, inclination, radius);
   const Guess guess = vls::initial_guess_3d(c, problem, inclination, radius, vls::Ascent3dOptions{},
@@ -94,11 +97,12 @@ void vls3d() {
   SolveOptions o;
   o.method = SolveMethod::kDirect;
   o.guess_points = 11;
-  ipopt_log(&o.direct);
+  profile_options(&o.direct);
   const SolveResult r = solve(problem, o, &guess);
   const auto& p = r.trajectory.phases.back();
-  std::printf("vls3d: %s m_f = %.7f, %d iterations, %.4f s (%s)\n", to_string(r.status).c_str(),
-              p.x(6, p.x.cols() - 1), r.iterations(), r.wall_time_s, direct_split(r).c_str());
+  std::printf("vls3d %s: %s m_f = %.7f, %d iterations, %.4f s (%s)\n", configuration.c_str(),
+              to_string(r.status).c_str(), p.x(6, p.x.cols() - 1), r.iterations(), r.wall_time_s,
+              direct_split(r).c_str());
 }
 
 }  // namespace
@@ -108,7 +112,8 @@ int main(int argc, char** argv) {
   const int runs = argc > 2 ? std::atoi(argv[2]) : 10;
   for (int i = 0; i < runs; ++i) {
     if (which == "vls") vls_thesis();
-    else if (which == "vls3d") vls3d();
+    else if (which == "vls3d") vls3d("thesis");
+    else if (which == "vls3d_4stage") vls3d("vls-4stage");
     else orbit();
   }
   return 0;

@@ -3,4 +3,4 @@
 # Ipopt header appears in include/.
 libopt_add_module(direct
   SOURCES src/direct.cc src/transcription.cc src/ipopt_adapter.cc
-  PRIVATE_LIBS Ipopt::Ipopt)
+  PRIVATE_LIBS libopt::parallel Ipopt::Ipopt)

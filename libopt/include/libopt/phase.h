@@ -171,8 +171,9 @@ void normalize(AdFixed2<N>&, int) {}
 // (e.g. 16 or 24 for a 3-D phase). Every class is a full instantiation of
 // the user's functions with AD types (first order and Jet2), so only the ones a statement
 // can use are compiled: a phase of up to 8 variables costs the 1, 2 and 8
-// classes; a declared N adds one class of N; above the largest compiled
-// class the dynamically sized type serves any size (no cap, slower).
+// classes; a declared N adds one class of N (and one of 12 when N > 12);
+// above the largest compiled class the dynamically sized type serves any
+// size (no cap, slower).
 template <class P, class = void>
 struct DeclaredAdVariables : std::integral_constant<int, 8> {};
 template <class P>
@@ -180,9 +181,9 @@ struct DeclaredAdVariables<P, std::void_t<decltype(P::kMaxAdVariables)>>
     : std::integral_constant<int, P::kMaxAdVariables> {};
 
 // Calls `f` with a value of the smallest AD type of order `order` (1 or 2)
-// that holds `nv` variables: fixed sizes 1, 2 (second order), 8 and
-// `Large` (when above 8), else the dynamically sized type. `f` receives a
-// default-constructed scalar only for its type.
+// that holds `nv` variables: fixed sizes 1, 2 (second order), 8, 12 (when
+// `Large` is above 12) and `Large` (when above 8), else the dynamically
+// sized type. `f` receives a default-constructed scalar only for its type.
 template <int Order, int Large = 8, class F>
 void with_ad_type(int nv, F&& f) {
   static_assert(Large >= 8, "kMaxAdVariables below 8: the 8-variable class is always compiled");
@@ -190,6 +191,12 @@ void with_ad_type(int nv, F&& f) {
     if (nv <= 8) {
       f(AdFixed1<8>());
       return;
+    }
+    if constexpr (Large > 12) {
+      if (nv <= 12) {
+        f(AdFixed1<12>());
+        return;
+      }
     }
     if constexpr (Large > 8) {
       if (nv <= Large) {
@@ -210,6 +217,15 @@ void with_ad_type(int nv, F&& f) {
     if (nv <= 8) {
       f(AdFixed2<8>());
       return;
+    }
+    // An AD scalar's cost grows with its slots (a second-order one as their
+    // square): a class between 8 and a large declared size saves on phases
+    // of 9 to 12 variables (e.g. 7 states, 2 controls, time, a parameter).
+    if constexpr (Large > 12) {
+      if (nv <= 12) {
+        f(AdFixed2<12>());
+        return;
+      }
     }
     if constexpr (Large > 8) {
       if (nv <= Large) {

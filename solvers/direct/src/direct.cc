@@ -45,6 +45,7 @@ bool DirectOptions::validate(std::string* why) const {
     return fail("active_tolerance must be non-negative");
   if (!(std::isfinite(max_barrier_parameter) && max_barrier_parameter >= 0))
     return fail("max_barrier_parameter must be non-negative (0: Ipopt's default)");
+  if (threads < 0 || threads > 1024) return fail("threads must lie in [0, 1024] (0: one per hardware thread)");
   if (print_level < 0 || print_level > 12) return fail("print_level must be in 0..12");
   return true;
 }
@@ -76,6 +77,7 @@ std::string DirectSummary::full_report() const {
     << "  path junctions:       " << junction_intervals << " intervals, corner error estimate "
     << corner_error_estimate << "; " << node_only_path_constraints
     << " state constraints at the nodes only\n"
+    << "  evaluation threads:   " << threads << "\n"
     << "  Hessian:              " << (hessian_fallback ? "limited-memory (" + hessian_fallback_reason + ")" : std::string("as requested")) << "\n"
     << "  wall time:            " << wall_time_s << " s (evaluations " << evaluation_time_s << " s, Ipopt "
     << ipopt_time_s << " s, mesh refinement " << mesh_time_s << " s)\n";
@@ -294,6 +296,9 @@ DirectResult solve_direct(const OcpProblem& problem, const std::vector<StateGues
     return finish(Status::kInvalidInput, e.what());
   }
 
+  sum.threads = resolve_thread_count(options.threads);
+  // One pool for every mesh's Ipopt solve (none on one thread).
+  std::unique_ptr<TaskPool> pool = sum.threads > 1 ? std::make_unique<TaskPool>(sum.threads) : nullptr;
   IpoptRun run;
   DirectOptions solve_options = options;
   // Multipliers of the previous mesh's solution, interpolated (none on the
@@ -304,7 +309,7 @@ DirectResult solve_direct(const OcpProblem& problem, const std::vector<StateGues
            "direct: solving on " + std::to_string(total_nodes(mesh)) + " nodes (" +
                std::to_string(nlp->num_variables()) + " variables, " +
                std::to_string(nlp->num_constraints()) + " constraints)");
-    run = direct_internal::run_ipopt(*nlp, x0, solve_options, warm.get());
+    run = direct_internal::run_ipopt(*nlp, x0, solve_options, pool.get(), warm.get());
     count_evaluations(run, &sum);
     const bool hessian_nan = run.status == Status::kNanDetected && run.hessian_failed;
     // (Not after the iteration limit: that is the caller's budget.)
@@ -323,7 +328,7 @@ DirectResult solve_direct(const OcpProblem& problem, const std::vector<StateGues
       solve_options.exact_hessian = false;
       log_if(options.log, LogLevel::kWarning,
              "direct: " + sum.hessian_fallback_reason + "; retrying with the limited-memory approximation");
-      run = direct_internal::run_ipopt(*nlp, x0, solve_options);
+      run = direct_internal::run_ipopt(*nlp, x0, solve_options, pool.get());
       count_evaluations(run, &sum);
     }
     sum.iterations += run.iterations;

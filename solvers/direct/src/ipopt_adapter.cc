@@ -61,9 +61,12 @@ class LogJournal final : public Ipopt::Journal {
 // The TNLP view of a Transcription; holds the per-solve memory.
 class TranscriptionTnlp final : public Ipopt::TNLP {
  public:
-  TranscriptionTnlp(const Transcription& nlp, const Eigen::VectorXd& start, const WarmStart* warm,
-                    IpoptRun* run)
-      : nlp_(nlp), start_(start), warm_(warm), run_(run) {}
+  TranscriptionTnlp(const Transcription& nlp, const Eigen::VectorXd& start, TaskPool* pool,
+                    const WarmStart* warm, IpoptRun* run)
+      : nlp_(nlp), start_(start), warm_(warm), run_(run) {
+    ws_.pool = pool;
+    scratch_.pool = pool;
+  }
 
   bool get_nlp_info(Ipopt::Index& n, Ipopt::Index& m, Ipopt::Index& nnz_jac_g,
                     Ipopt::Index& nnz_h_lag, IndexStyleEnum& index_style) override {
@@ -244,7 +247,7 @@ Mapped map_status(Ipopt::ApplicationReturnStatus s) {
 
 // One Ipopt solve (run_ipopt without its timer).
 IpoptRun run_ipopt_untimed(const Transcription& nlp, const Eigen::VectorXd& start,
-                           const DirectOptions& options, const WarmStart* warm) {
+                           const DirectOptions& options, TaskPool* pool, const WarmStart* warm) {
   IpoptRun run;
   Ipopt::SmartPtr<Ipopt::IpoptApplication> app = new Ipopt::IpoptApplication(false);
   if (options.log && options.print_level > 0) {
@@ -306,7 +309,7 @@ IpoptRun run_ipopt_untimed(const Transcription& nlp, const Eigen::VectorXd& star
     run.message = std::string("Ipopt initialisation failed: ") + m.message;
     return run;
   }
-  Ipopt::SmartPtr<TranscriptionTnlp> tnlp = new TranscriptionTnlp(nlp, start, warm, &run);
+  Ipopt::SmartPtr<TranscriptionTnlp> tnlp = new TranscriptionTnlp(nlp, start, pool, warm, &run);
   status = app->OptimizeTNLP(Ipopt::SmartPtr<Ipopt::TNLP>(GetRawPtr(tnlp)));
   const Mapped m = map_status(status);
   run.status = m.status;
@@ -330,9 +333,9 @@ IpoptRun run_ipopt_untimed(const Transcription& nlp, const Eigen::VectorXd& star
 }  // namespace
 
 IpoptRun run_ipopt(const Transcription& nlp, const Eigen::VectorXd& start,
-                   const DirectOptions& options, const WarmStart* warm) {
+                   const DirectOptions& options, TaskPool* pool, const WarmStart* warm) {
   const auto t0 = std::chrono::steady_clock::now();
-  IpoptRun run = run_ipopt_untimed(nlp, start, options, warm);
+  IpoptRun run = run_ipopt_untimed(nlp, start, options, pool, warm);
   run.ipopt_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count() -
                      run.evaluation_time_s;
   return run;

@@ -29,9 +29,10 @@ struct IpoptRun {
   std::string non_finite;       // where a function first returned NaN/Inf (see Workspace)
 };
 
-// `warm` null: Ipopt's own initialisation (least-squares constraint
-// multipliers, bound multipliers 1).
+// `pool` null: the evaluations on the calling thread. `warm` null:
+// Ipopt's own initialisation (least-squares constraint multipliers, bound
+// multipliers 1).
 IpoptRun run_ipopt(const Transcription& nlp, const Eigen::VectorXd& start,
-                   const DirectOptions& options, const WarmStart* warm = nullptr);
+                   const DirectOptions& options, TaskPool* pool, const WarmStart* warm = nullptr);
 
 }  // namespace libopt::direct_internal

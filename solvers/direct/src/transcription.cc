@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <limits>
 #include <map>
+#include <optional>
 #include <stdexcept>
 #include <utility>
 
@@ -185,6 +186,50 @@ Transcription::Transcription(const OcpProblem& problem, std::vector<Eigen::Vecto
     for (size_t a = 0; a < loc.size(); ++a)
       for (size_t b = 0; b <= a; ++b) hess_event_[e].push_back(entry(loc[a], loc[b]));
   }
+  first_point_.assign(N + 1, 0);
+  first_interval_.assign(N + 1, 0);
+  for (int k = 0; k < N; ++k) {
+    first_point_[k + 1] = first_point_[k] + num_points(k);
+    first_interval_[k + 1] = first_interval_[k] + num_nodes(k) - 1;
+  }
+}
+
+template <class F>
+void Transcription::for_each_point(TaskPool* pool, const Eigen::VectorXd& p, F&& f) const {
+  for_each_item(pool, first_point_, &p, std::forward<F>(f));
+}
+
+template <class F>
+void Transcription::for_each_interval(TaskPool* pool, F&& f) const {
+  for_each_item(pool, first_interval_, nullptr, std::forward<F>(f));
+}
+
+template <class F>
+void Transcription::for_each_item(TaskPool* pool, const std::vector<int>& first, const Eigen::VectorXd* p,
+                                  F&& f) const {
+  const int total = first.back();
+  // Chunks of consecutive points: a few per thread, so that an uneven
+  // chunk (e.g. a phase with costlier points) does not leave a thread idle,
+  // and not so small that claiming them costs more than evaluating.
+  constexpr int kMinChunk = 16;
+  const int threads = pool ? pool->threads() : 1;
+  const int chunk = std::max(kMinChunk, (total + 4 * threads - 1) / (4 * threads));
+  const int chunks = (total + chunk - 1) / chunk;
+  auto run = [&](int worker, int c) {
+    std::optional<ParameterOverride> guard;  // a worker thread has none of its own
+    if (p) guard.emplace(p);
+    const int begin = c * chunk, end = std::min(total, begin + chunk);
+    int k = static_cast<int>(std::upper_bound(first.begin(), first.end(), begin) - first.begin()) - 1;
+    for (int g = begin; g < end; ++g) {
+      while (g >= first[k + 1]) ++k;
+      f(worker, k, g - first[k]);
+    }
+  };
+  if (!pool || threads == 1 || chunks == 1) {
+    for (int c = 0; c < chunks; ++c) run(0, c);
+  } else {
+    pool->run(chunks, run);
+  }
 }
 
 std::vector<int> Transcription::point_locals(int k, int i) const {
@@ -359,22 +404,28 @@ bool Transcription::evaluate_first(const double* x, Workspace* ws) const {
   ws->x_plus.resize(N + 1);
   const Eigen::VectorXd p = parameters(x);
   const ParameterOverride guard(&p);
-  bool finite = true;
-  for (int k = 0; k < N && finite; ++k) {
-    const Phase& ph = phases_[k];
-    double ta, tb;
-    phase_times(k, x, &ta, &tb);
+  std::vector<double> ta(N), tb(N);
+  for (int k = 0; k < N; ++k) {
+    phase_times(k, x, &ta[k], &tb[k]);
     ws->points[k].resize(num_points(k));
-    for (int i = 0; i < num_points(k) && finite; ++i) {
-      const double t = ta + ph.tau_points(i) * (tb - ta);
-      Eigen::Map<const Eigen::VectorXd> xs(x + state_index(k, i), ph.n);
-      Eigen::Map<const Eigen::VectorXd> u(x + control_index(k, i), ph.m);
-      PhaseEvaluation& ev = ws->points[k][i];
-      ph.sp.evaluate(t, xs, u, DerivativeOrder::kFirst, PhaseVariables::kAll, nullptr, &ev);
-      finite = ev.finite;
-      if (!finite) ws->non_finite = describe_non_finite(k, i, problem_->time_scale() * t, ev);
-    }
   }
+  for_each_point(ws->pool, p, [&](int, int k, int i) {
+    const Phase& ph = phases_[k];
+    const double t = ta[k] + ph.tau_points(i) * (tb[k] - ta[k]);
+    Eigen::Map<const Eigen::VectorXd> xs(x + state_index(k, i), ph.n);
+    Eigen::Map<const Eigen::VectorXd> u(x + control_index(k, i), ph.m);
+    ph.sp.evaluate(t, xs, u, DerivativeOrder::kFirst, PhaseVariables::kAll, nullptr, &ws->points[k][i]);
+  });
+  bool finite = true;
+  for (int k = 0; k < N && finite; ++k)
+    for (int i = 0; i < num_points(k) && finite; ++i) {
+      const PhaseEvaluation& ev = ws->points[k][i];
+      finite = ev.finite;
+      if (!finite) {
+        const double t = ta[k] + phases_[k].tau_points(i) * (tb[k] - ta[k]);
+        ws->non_finite = describe_non_finite(k, i, problem_->time_scale() * t, ev);
+      }
+    }
   for (int e = 0; e <= N && finite; ++e) {
     event_states(e, x, &ws->x_minus[e], &ws->x_plus[e]);
     events_[e].evaluate(scaled_event_time(x, e), ws->x_minus[e], ws->x_plus[e], DerivativeOrder::kFirst,
@@ -503,51 +554,60 @@ void Transcription::jacobian_structure(int* rows, int* cols) const {
 
 bool Transcription::jacobian_values(const double* x, Workspace* ws, double* values) const {
   if (!evaluate_first(x, ws)) return false;
+  const int nq = num_free_parameters();
+  ws->blocks.resize(ws->pool ? ws->pool->threads() : 1);
+  std::vector<double> hs(num_phases());
   for (int k = 0; k < num_phases(); ++k) {
-    const Phase& ph = phases_[k];
     double ta, tb;
     phase_times(k, x, &ta, &tb);
-    const double h = tb - ta;
+    hs[k] = tb - ta;
+  }
+  // The defect rows of each interval: a dense block over the interval's
+  // three points, the phase's free end times and the free parameters.
+  for_each_interval(ws->pool, [&](int worker, int k, int j) {
+    const Phase& ph = phases_[k];
+    const double h = hs[k];
     const int n = ph.n, nz = ph.nz;
     const int nt = (ph.t0 >= 0) + (ph.t1 >= 0);
-    const int nq = num_free_parameters();
     const int L = 3 * nz + nt + nq;
-    Eigen::MatrixXd& block = ws->block;
-    block.resize(2 * n, L);
-    for (int j = 0; j + 1 < num_nodes(k); ++j) {
-      const double dtau = ph.tau_nodes(j + 1) - ph.tau_nodes(j);
-      block.setZero();
-      // Linear parts.
-      for (int r = 0; r < n; ++r) {
-        block(r, r) = -1.0;               // Simpson: −x_j
-        block(r, 2 * nz + r) = 1.0;       // +x_{j+1}
-        block(n + r, r) = -0.5;           // Hermite: −x_j/2
-        block(n + r, nz + r) = 1.0;       // +x_m
-        block(n + r, 2 * nz + r) = -0.5;  // −x_{j+1}/2
-      }
-      // Terms −coef·h·F_p of the Simpson (rows 0..n) and Hermite (n..2n) defects.
-      const double simpson[3] = {dtau / 6.0, 4.0 * dtau / 6.0, dtau / 6.0};
-      const double hermite[3] = {dtau / 8.0, 0.0, -dtau / 8.0};
-      for (int p = 0; p < 3; ++p) {
-        const PhaseEvaluation& ev = ws->points[k][2 * j + p];
-        const double tau = ph.tau_points(2 * j + p);
-        const auto A = ev.df.leftCols(nz);
-        const auto a = ev.df.col(nz);
-        for (int part = 0; part < 2; ++part) {
-          const double coef = part == 0 ? simpson[p] : hermite[p];
-          if (coef == 0.0) continue;
-          block.block(part * n, p * nz, n, nz) -= coef * h * A;
-          int c = 3 * nz;
-          if (ph.t0 >= 0) block.block(part * n, c++, n, 1) -= coef * (-ev.f + h * (1.0 - tau) * a);
-          if (ph.t1 >= 0) block.block(part * n, c++, n, 1) -= coef * (ev.f + h * tau * a);
-          for (int q = 0; q < nq; ++q)
-            block.block(part * n, c++, n, 1) -= coef * h * ev.df.col(nz + 1 + free_[q]);
-        }
-      }
-      double* out = values + ph.jac_defect + j * 2 * n * L;
-      for (int r = 0; r < 2 * n; ++r)
-        for (int c = 0; c < L; ++c) out[r * L + c] = block(r, c);
+    Eigen::MatrixXd& block = ws->blocks[worker];
+    block.setZero(2 * n, L);
+    const double dtau = ph.tau_nodes(j + 1) - ph.tau_nodes(j);
+    // Linear parts.
+    for (int r = 0; r < n; ++r) {
+      block(r, r) = -1.0;               // Simpson: −x_j
+      block(r, 2 * nz + r) = 1.0;       // +x_{j+1}
+      block(n + r, r) = -0.5;           // Hermite: −x_j/2
+      block(n + r, nz + r) = 1.0;       // +x_m
+      block(n + r, 2 * nz + r) = -0.5;  // −x_{j+1}/2
     }
+    // Terms −coef·h·F_p of the Simpson (rows 0..n) and Hermite (n..2n) defects.
+    const double simpson[3] = {dtau / 6.0, 4.0 * dtau / 6.0, dtau / 6.0};
+    const double hermite[3] = {dtau / 8.0, 0.0, -dtau / 8.0};
+    for (int p = 0; p < 3; ++p) {
+      const PhaseEvaluation& ev = ws->points[k][2 * j + p];
+      const double tau = ph.tau_points(2 * j + p);
+      const auto A = ev.df.leftCols(nz);
+      const auto a = ev.df.col(nz);
+      for (int part = 0; part < 2; ++part) {
+        const double coef = part == 0 ? simpson[p] : hermite[p];
+        if (coef == 0.0) continue;
+        block.block(part * n, p * nz, n, nz) -= coef * h * A;
+        int c = 3 * nz;
+        if (ph.t0 >= 0) block.block(part * n, c++, n, 1) -= coef * (-ev.f + h * (1.0 - tau) * a);
+        if (ph.t1 >= 0) block.block(part * n, c++, n, 1) -= coef * (ev.f + h * tau * a);
+        for (int q = 0; q < nq; ++q)
+          block.block(part * n, c++, n, 1) -= coef * h * ev.df.col(nz + 1 + free_[q]);
+      }
+    }
+    double* out = values + ph.jac_defect + j * 2 * n * L;
+    for (int r = 0; r < 2 * n; ++r)
+      for (int c = 0; c < L; ++c) out[r * L + c] = block(r, c);
+  });
+  for (int k = 0; k < num_phases(); ++k) {
+    const Phase& ph = phases_[k];
+    const int nz = ph.nz;
+    const int nt = (ph.t0 >= 0) + (ph.t1 >= 0);
     if (ph.ng > 0) {
       const int Lp = nz + nt + nq;
       for (int i = 0; i < num_points(k); ++i) {
@@ -580,7 +640,6 @@ bool Transcription::jacobian_values(const double* x, Workspace* ws, double* valu
     const int nc = events_[e].num_constraints();
     const int nm = e > 0 ? phases_[e - 1].n : 0, np = e < num_phases() ? phases_[e].n : 0;
     const bool free = time_var_[e] >= 0;
-    const int nq = num_free_parameters();
     const int L = free + nm + np + nq;
     double* out = values + jac_event_[e];
     for (int r = 0; r < nc; ++r) {
@@ -598,6 +657,92 @@ void Transcription::hessian_structure(int* rows, int* cols) const {
   std::copy(hess_col_.begin(), hess_col_.end(), cols);
 }
 
+bool Transcription::point_hessian(int k, int i, const double* x, double obj_factor,
+                                  const double* lambda, const Eigen::VectorXd& p,
+                                  PointHessianScratch* sc, Eigen::MatrixXd* local) const {
+  const Phase& ph = phases_[k];
+  double ta, tb;
+  phase_times(k, x, &ta, &tb);
+  const double h = tb - ta;
+  const int n = ph.n, nz = ph.nz, M = num_nodes(k);
+  const int nq = num_free_parameters(), np_all = static_cast<int>(p.size());
+  const Eigen::VectorXd& tn = ph.tau_nodes;
+  PhaseEvaluation& ev = sc->point;
+  PhaseWeights& w = sc->weights;
+  Eigen::VectorXd& beta = sc->beta;
+  // ℒ_i = h (ρ L̃ + βᵀ f̃) + γᵀ g at this point.
+  double rho = 0.0;
+  beta.setZero(n);
+  auto mu = [&](int j) { return Eigen::Map<const Eigen::VectorXd>(lambda + simpson_row(k, j), n); };
+  auto eta = [&](int j) { return Eigen::Map<const Eigen::VectorXd>(lambda + hermite_row(k, j), n); };
+  if (i % 2 == 1) {
+    const int j = i / 2;
+    const double dtau = tn(j + 1) - tn(j);
+    rho = obj_factor * 4.0 * dtau / 6.0;
+    beta = -(4.0 * dtau / 6.0) * mu(j);
+  } else {
+    const int j = i / 2;
+    if (j > 0) {  // right end of interval j − 1
+      const double dtau = tn(j) - tn(j - 1);
+      rho += obj_factor * dtau / 6.0;
+      beta += -(dtau / 6.0) * mu(j - 1) + (dtau / 8.0) * eta(j - 1);
+    }
+    if (j + 1 < M) {  // left end of interval j
+      const double dtau = tn(j + 1) - tn(j);
+      rho += obj_factor * dtau / 6.0;
+      beta += -(dtau / 6.0) * mu(j) - (dtau / 8.0) * eta(j);
+    }
+  }
+  if (!ph.sp.model().has_running_cost()) rho = 0.0;
+  w.running_cost = h * rho;
+  w.dynamics = h * beta;
+  if (ph.ng > 0)
+    w.path_constraints = Eigen::Map<const Eigen::VectorXd>(lambda + path_row(k, i), ph.ng);
+  else
+    w.path_constraints.resize(0);
+  const double tau = ph.tau_points(i);
+  const double t = ta + tau * h;
+  Eigen::Map<const Eigen::VectorXd> xs(x + state_index(k, i), n);
+  Eigen::Map<const Eigen::VectorXd> u(x + control_index(k, i), ph.m);
+  ph.sp.evaluate(t, xs, u, DerivativeOrder::kSecond, PhaseVariables::kAll, &w, &ev);
+  if (!ev.finite) return false;
+  const int nt = (ph.t0 >= 0) + (ph.t1 >= 0);
+  if (nt == 0 && nq == 0) {
+    *local = ev.hessian.topLeftCorner(nz, nz);
+    return true;
+  }
+  // Ψ(w, h) = h s(w) + G(w) with w = (z, t, p); its Hessian, then
+  // mapped to the local variables (z, t̃_a, t̃_b, p̃_free) by
+  // t = t̃_a + τ h, h = t̃_b − t̃_a, p_i = p̃_j (the columns are already
+  // per scaled parameter). The map is linear: no second-order term.
+  const int nw = nz + 1 + np_all;
+  sc->s.noalias() = rho * ev.dL;
+  sc->s.noalias() += beta.transpose() * ev.df;  // ∂s/∂(x, u, t, p)
+  Eigen::MatrixXd& Psi = sc->Psi;
+  Psi.setZero(nw + 1, nw + 1);
+  Psi.topLeftCorner(nw, nw) = ev.hessian.topLeftCorner(nw, nw);
+  Psi.block(nw, 0, 1, nw) = sc->s.head(nw);
+  Psi.block(0, nw, nw, 1) = sc->s.head(nw).transpose();
+  Eigen::MatrixXd& E = sc->E;
+  E.setZero(nw + 1, nz + nt + nq);
+  E.topLeftCorner(nz, nz).setIdentity();
+  int c = nz;
+  if (ph.t0 >= 0) {
+    E(nz, c) = 1.0 - tau;
+    E(nw, c) = -1.0;
+    ++c;
+  }
+  if (ph.t1 >= 0) {
+    E(nz, c) = tau;
+    E(nw, c) = 1.0;
+    ++c;
+  }
+  for (int q = 0; q < nq; ++q) E(nz + 1 + free_[q], c++) = 1.0;
+  sc->PsiE.noalias() = Psi * E;
+  local->noalias() = E.transpose() * sc->PsiE;
+  return true;
+}
+
 bool Transcription::hessian_values(const double* x, double obj_factor, const double* lambda,
                                    double* values, HessianScratch* scratch) const {
   HessianScratch temporary;
@@ -608,95 +753,26 @@ bool Transcription::hessian_values(const double* x, double obj_factor, const dou
     for (Eigen::Index a = 0; a < H.rows(); ++a)
       for (Eigen::Index b = 0; b <= a; ++b) values[ids[id++]] += H(a, b);
   };
-  PhaseEvaluation& ev = sc.point;
-  PhaseWeights& w = sc.weights;
   const Eigen::VectorXd p = parameters(x);
   const ParameterOverride guard(&p);
-  const int nq = num_free_parameters(), np_all = static_cast<int>(p.size());
+  const int nq = num_free_parameters();
+  // The points' blocks (in parallel when there is a pool), then summed in
+  // point order here.
+  sc.workers.resize(sc.pool ? sc.pool->threads() : 1);
+  sc.local.resize(num_phases());
+  sc.finite.resize(num_phases());
   for (int k = 0; k < num_phases(); ++k) {
-    const Phase& ph = phases_[k];
-    double ta, tb;
-    phase_times(k, x, &ta, &tb);
-    const double h = tb - ta;
-    const int n = ph.n, nz = ph.nz, M = num_nodes(k);
-    const bool cost = ph.sp.model().has_running_cost();
-    const Eigen::VectorXd& tn = ph.tau_nodes;
-    Eigen::VectorXd& beta = sc.beta;
-    beta.resize(n);
-    for (int i = 0; i < num_points(k); ++i) {
-      // ℒ_i = h (ρ L̃ + βᵀ f̃) + γᵀ g at this point.
-      double rho = 0.0;
-      beta.setZero();
-      auto mu = [&](int j) { return Eigen::Map<const Eigen::VectorXd>(lambda + simpson_row(k, j), n); };
-      auto eta = [&](int j) { return Eigen::Map<const Eigen::VectorXd>(lambda + hermite_row(k, j), n); };
-      if (i % 2 == 1) {
-        const int j = i / 2;
-        const double dtau = tn(j + 1) - tn(j);
-        rho = obj_factor * 4.0 * dtau / 6.0;
-        beta = -(4.0 * dtau / 6.0) * mu(j);
-      } else {
-        const int j = i / 2;
-        if (j > 0) {  // right end of interval j − 1
-          const double dtau = tn(j) - tn(j - 1);
-          rho += obj_factor * dtau / 6.0;
-          beta += -(dtau / 6.0) * mu(j - 1) + (dtau / 8.0) * eta(j - 1);
-        }
-        if (j + 1 < M) {  // left end of interval j
-          const double dtau = tn(j + 1) - tn(j);
-          rho += obj_factor * dtau / 6.0;
-          beta += -(dtau / 6.0) * mu(j) - (dtau / 8.0) * eta(j);
-        }
-      }
-      if (!cost) rho = 0.0;
-      w.running_cost = h * rho;
-      w.dynamics = h * beta;
-      if (ph.ng > 0)
-        w.path_constraints = Eigen::Map<const Eigen::VectorXd>(lambda + path_row(k, i), ph.ng);
-      else
-        w.path_constraints.resize(0);
-      const double tau = ph.tau_points(i);
-      const double t = ta + tau * h;
-      Eigen::Map<const Eigen::VectorXd> xs(x + state_index(k, i), n);
-      Eigen::Map<const Eigen::VectorXd> u(x + control_index(k, i), ph.m);
-      ph.sp.evaluate(t, xs, u, DerivativeOrder::kSecond, PhaseVariables::kAll, &w, &ev);
-      if (!ev.finite) return false;
-      const int nt = (ph.t0 >= 0) + (ph.t1 >= 0);
-      if (nt == 0 && nq == 0) {
-        scatter(ph.hess_point[i], ev.hessian.topLeftCorner(nz, nz));
-        continue;
-      }
-      // Ψ(w, h) = h s(w) + G(w) with w = (z, t, p); its Hessian, then
-      // mapped to the local variables (z, t̃_a, t̃_b, p̃_free) by
-      // t = t̃_a + τ h, h = t̃_b − t̃_a, p_i = p̃_j (the columns are already
-      // per scaled parameter). The map is linear: no second-order term.
-      const int nw = nz + 1 + np_all;
-      sc.s.noalias() = rho * ev.dL;
-      sc.s.noalias() += beta.transpose() * ev.df;  // ∂s/∂(x, u, t, p)
-      Eigen::MatrixXd& Psi = sc.Psi;
-      Psi.setZero(nw + 1, nw + 1);
-      Psi.topLeftCorner(nw, nw) = ev.hessian.topLeftCorner(nw, nw);
-      Psi.block(nw, 0, 1, nw) = sc.s.head(nw);
-      Psi.block(0, nw, nw, 1) = sc.s.head(nw).transpose();
-      Eigen::MatrixXd& E = sc.E;
-      E.setZero(nw + 1, nz + nt + nq);
-      E.topLeftCorner(nz, nz).setIdentity();
-      int c = nz;
-      if (ph.t0 >= 0) {
-        E(nz, c) = 1.0 - tau;
-        E(nw, c) = -1.0;
-        ++c;
-      }
-      if (ph.t1 >= 0) {
-        E(nz, c) = tau;
-        E(nw, c) = 1.0;
-        ++c;
-      }
-      for (int q = 0; q < nq; ++q) E(nz + 1 + free_[q], c++) = 1.0;
-      sc.PsiE.noalias() = Psi * E;
-      sc.local.noalias() = E.transpose() * sc.PsiE;
-      scatter(ph.hess_point[i], sc.local);
-    }
+    sc.local[k].resize(num_points(k));
+    sc.finite[k].resize(num_points(k));
   }
+  for_each_point(sc.pool, p, [&](int worker, int k, int i) {
+    sc.finite[k][i] = point_hessian(k, i, x, obj_factor, lambda, p, &sc.workers[worker], &sc.local[k][i]);
+  });
+  for (int k = 0; k < num_phases(); ++k)
+    for (int i = 0; i < num_points(k); ++i) {
+      if (!sc.finite[k][i]) return false;
+      scatter(phases_[k].hess_point[i], sc.local[k][i]);
+    }
   // The rows |u_g|² − 1 = 0: 2ν on the diagonal of the grouped controls
   // (local index n + c of the point's block, see point_locals).
   for (int k = 0; k < num_phases(); ++k) {
@@ -732,10 +808,10 @@ bool Transcription::hessian_values(const double* x, double obj_factor, const dou
     for (int a = off; a < 1 + nx; ++a) pick.push_back(a);
     for (int q = 0; q < nq; ++q) pick.push_back(1 + nx + free_[q]);
     const int nl = static_cast<int>(pick.size());
-    sc.local.resize(nl, nl);
+    sc.event_local.resize(nl, nl);
     for (int a = 0; a < nl; ++a)
-      for (int b = 0; b < nl; ++b) sc.local(a, b) = ee.hessian(pick[a], pick[b]);
-    scatter(hess_event_[e], sc.local);
+      for (int b = 0; b < nl; ++b) sc.event_local(a, b) = ee.hessian(pick[a], pick[b]);
+    scatter(hess_event_[e], sc.event_local);
   }
   return true;
 }

@@ -15,15 +15,23 @@
 #include "libopt/ocp.h"
 #include "libopt/phase.h"
 #include "libopt/scaling.h"
+#include "libopt/solvers/task_pool.h"
 
 namespace libopt::direct_internal {
 
+// The points of every phase are evaluated on `pool` when one is set (see
+// DirectOptions::threads): each point's evaluation writes only its own
+// slot, and everything summed over points (objective, gradient, Hessian) is
+// summed afterwards in point order on the calling thread, so the values do
+// not depend on the thread count, bit for bit.
+
 // Per-solve evaluation memory (first-order point and event evaluations).
 struct Workspace {
+  TaskPool* pool = nullptr;  // null: the points one after another
   std::vector<std::vector<PhaseEvaluation>> points;  // [phase][point]
   std::vector<EventEvaluation> events;
   std::vector<Eigen::VectorXd> x_minus, x_plus;  // event states, per event
-  Eigen::MatrixXd block;            // Jacobian of one interval's defects
+  std::vector<Eigen::MatrixXd> blocks;  // per worker: Jacobian of one interval's defects
   bool valid = false;  // evaluations belong to the current x
   bool finite = true;
   // Where the first non-finite value of the current x came from: phase,
@@ -31,16 +39,26 @@ struct Workspace {
   std::string non_finite;
 };
 
+// One worker's memory for a point's Lagrangian Hessian.
+struct PointHessianScratch {
+  PhaseEvaluation point;
+  PhaseWeights weights;
+  Eigen::VectorXd beta;
+  Eigen::RowVectorXd s;
+  Eigen::MatrixXd Psi, E, PsiE;
+};
+
 // Memory of the Hessian evaluation, kept across calls so that the
 // callback does not allocate once the sizes are known.
 struct HessianScratch {
-  PhaseEvaluation point;
+  TaskPool* pool = nullptr;                  // null: the points one after another
+  std::vector<PointHessianScratch> workers;  // one per pool thread
+  std::vector<std::vector<Eigen::MatrixXd>> local;  // [phase][point]: its block on its local variables
+  std::vector<std::vector<char>> finite;            // [phase][point]
   EventEvaluation event;
-  PhaseWeights weights;
   std::vector<Eigen::VectorXd> x_minus, x_plus;  // per event
-  Eigen::VectorXd beta, nu;
-  Eigen::RowVectorXd s;
-  Eigen::MatrixXd Psi, E, PsiE, local;
+  Eigen::VectorXd nu;
+  Eigen::MatrixXd event_local;
 };
 
 // Multipliers to start Ipopt from (warm_start_init_point): the constraint
@@ -162,6 +180,23 @@ class Transcription {
   std::vector<int> event_locals(int e) const;
   void phase_times(int k, const double* x, double* ta, double* tb) const;
   void event_states(int e, const double* x, Eigen::VectorXd* xm, Eigen::VectorXd* xp) const;
+  // f(worker, k, i) for every point i of every phase k, in chunks on
+  // `pool` (null: in order on this thread, worker 0), with the parameters
+  // `p` active on each thread.
+  template <class F>
+  void for_each_point(TaskPool* pool, const Eigen::VectorXd& p, F&& f) const;
+  // f(worker, k, j) for every interval j of every phase k, likewise (no
+  // parameters set: for work on evaluations already made).
+  template <class F>
+  void for_each_interval(TaskPool* pool, F&& f) const;
+  // The two above over items numbered per phase from first[k] (first.back():
+  // all); `p` null: no ParameterOverride.
+  template <class F>
+  void for_each_item(TaskPool* pool, const std::vector<int>& first, const Eigen::VectorXd* p, F&& f) const;
+  // Point i of phase k's Lagrangian-Hessian block on its local variables
+  // (point_locals) into *local; false when not finite.
+  bool point_hessian(int k, int i, const double* x, double obj_factor, const double* lambda,
+                     const Eigen::VectorXd& p, PointHessianScratch* sc, Eigen::MatrixXd* local) const;
   // Simpson weight of point i of phase k per unit phase duration.
   double point_weight(int k, int i) const;
   // Interpolants of phase k's solution at τ (scaled states, controls).
@@ -178,6 +213,8 @@ class Transcription {
   std::vector<int> free_, param_var_;  // free parameter indices, their variables
   Eigen::VectorXd param_scale_;        // ParameterSpec::scale of each free parameter
   std::vector<std::vector<int>> hess_event_;
+  // Per phase, its first point / interval among all phases' (and the total).
+  std::vector<int> first_point_, first_interval_;
   int nvar_ = 0, ncon_ = 0;
   std::vector<int> jac_row_, jac_col_, hess_row_, hess_col_;
 };

@@ -8,6 +8,7 @@
 #include <thread>
 
 #include "segment_integrator.h"
+#include "libopt/solvers/task_pool.h"
 #include "segment_pool.h"
 #include "shooting_system.h"
 
@@ -19,9 +20,7 @@ using shooting::SegmentPool;
 using shooting::ShootingSystem;
 
 int resolve_threads(const ShootingOptions& options, int segments) {
-  int threads = options.threads;
-  if (threads == 0) threads = static_cast<int>(std::thread::hardware_concurrency());
-  return std::max(1, std::min(threads, segments));
+  return std::max(1, std::min(resolve_thread_count(options.threads), segments));
 }
 
 }  // namespace

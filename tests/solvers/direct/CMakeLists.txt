@@ -1,7 +1,7 @@
 libopt_require("direct tests" libopt::collocation)
 file(GLOB DIRECT_TESTS CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/*_test.cc")
 libopt_add_test(direct_tests SOURCES ${DIRECT_TESTS}
-  LIBS libopt::direct libopt::collocation libopt::orbit_raising libopt::vls)
+  LIBS libopt::direct libopt::parallel libopt::collocation libopt::orbit_raising libopt::vls)
 # The sparsity tests drive the (Ipopt-free) transcription directly.
 target_include_directories(direct_tests PRIVATE
   ${PROJECT_SOURCE_DIR}/tests/common ${PROJECT_SOURCE_DIR}/solvers/direct/src)

@@ -98,6 +98,15 @@ struct DirectOptions {
   // such a start far off (on a second-order state constraint, into a
   // distant local optimum). libopt::solve's control-rate form uses 1e-3.
   double max_barrier_parameter = 0.0;
+  // Threads evaluating the points of the transcription (their functions,
+  // first and second derivatives) in Ipopt's callbacks: the caller and
+  // threads − 1 workers; 0: one per hardware thread. The values, and so
+  // Ipopt's iterates, are the same bit for bit for any count: every point
+  // is evaluated alone and the sums over points are taken in point order
+  // on the calling thread. The problem's functions must then be safe to
+  // call concurrently (as for multiple shooting): const, no shared
+  // mutable state. Ipopt itself (MUMPS) stays on the calling thread.
+  int threads = 1;
   int print_level = 0;            // Ipopt print_level (0..12), sent to `log`
   LogCallback log;
   // Ipopt options by name (https://coin-or.github.io/Ipopt/OPTIONS.html),
@@ -136,6 +145,7 @@ struct DirectSummary {
   double corner_error_estimate = 0.0;  // max over those once resolved (not held to the target)
   int node_only_path_constraints = 0;  // pure state constraints enforced at the nodes only
   bool hessian_fallback = false;   // the exact-Hessian solve failed: quasi-Newton used
+  int threads = 1;                 // evaluating the points (DirectOptions::threads resolved)
   std::string hessian_fallback_reason;
   double wall_time_s = 0.0;
   // Where wall_time_s went (steady_clock, summed over meshes and retries):
