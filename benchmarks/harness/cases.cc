@@ -28,7 +28,11 @@ bool parse_real(const std::string& s, double* v) {
 
 }  // namespace
 
-libopt::DirectOptions direct_options() { return overridden(); }
+libopt::DirectOptions direct_options(int threads) {
+  libopt::DirectOptions o = overridden();
+  o.threads = threads;
+  return o;
+}
 
 void set_direct_overrides(const std::vector<std::string>& ipopt_options, int nodes) {
   libopt::DirectOptions o;
@@ -57,7 +61,7 @@ std::vector<Case> all_cases(const std::vector<int>& threads, bool quick) {
   append(lq_cases(quick));
   append(staging_cases(quick));
   if (!quick) append(vls_cases(threads));
-  if (!quick) append(vls3d_cases());
+  if (!quick) append(vls3d_cases(threads));
   return cases;
 }
 

@@ -52,13 +52,14 @@ std::vector<Case> orbit_cases(const std::vector<int>& threads, bool quick);
 std::vector<Case> lq_cases(bool quick);
 std::vector<Case> staging_cases(bool quick);
 std::vector<Case> vls_cases(const std::vector<int>& threads);
-std::vector<Case> vls3d_cases();
+std::vector<Case> vls3d_cases(const std::vector<int>& threads);
 // The SciPy baseline (benchmarks/scipy) when a python3 with SciPy exists.
 std::vector<Case> scipy_cases();
 
 // The options of every direct solve of the harness (orbit, LQ, VLS, 3-D
-// VLS): DirectOptions' defaults with the overrides of set_direct_overrides.
-libopt::DirectOptions direct_options();
+// VLS): DirectOptions' defaults with the overrides of set_direct_overrides,
+// evaluating on `threads` threads (DirectOptions::threads).
+libopt::DirectOptions direct_options(int threads = 1);
 // --ipopt-option NAME=VALUE (an integer value as an integer option, a real
 // number — with a '.' or an exponent — as a numeric one, anything else as
 // a string) and --direct-nodes N (first mesh; 0 keeps the default), so
@@ -67,7 +68,8 @@ libopt::DirectOptions direct_options();
 void set_direct_overrides(const std::vector<std::string>& ipopt_options, int nodes);
 
 // Every applicable (problem, method) pair, each problem's reference method
-// first; shooting once per thread count. `quick` keeps the cheap cases only
+// first; shooting, and the direct rows of the orbit, VLS and 3-D VLS, once
+// per thread count. `quick` keeps the cheap cases only
 // (a few seconds in total, also under the sanitizers).
 std::vector<Case> all_cases(const std::vector<int>& threads, bool quick);
 

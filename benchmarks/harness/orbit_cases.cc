@@ -1,5 +1,5 @@
-// Bryson & Ho orbit transfer: collocation (the reference), direct Ipopt,
-// direct → indirect handoff and multiple shooting per thread count.
+// Bryson & Ho orbit transfer: collocation (the reference), direct → indirect
+// handoff, and direct Ipopt and multiple shooting per thread count.
 #include <algorithm>
 
 #include "cases.h"
@@ -47,9 +47,9 @@ CollocationResult collocate(const IndirectMpbvp& bvp, const MpbvpSolution& guess
   return solve_collocation(bvp, guess, o);
 }
 
-DirectResult transcribe(const IndirectMpbvp& bvp) {
+DirectResult transcribe(const IndirectMpbvp& bvp, int threads = 1) {
   const std::vector<StateGuess> guess = {orbit_raising::spiral_state_guess()};
-  return solve_direct(bvp.problem(), &guess, direct_options());
+  return solve_direct(bvp.problem(), &guess, direct_options(threads));
 }
 
 Outcome collocation(double tolerance, CollocationScheme scheme) {
@@ -58,9 +58,9 @@ Outcome collocation(double tolerance, CollocationScheme scheme) {
   return outcome_of(r, final_radius(bvp, r.solution));
 }
 
-Outcome direct() {
+Outcome direct(int threads) {
   IndirectMpbvp bvp(orbit_raising::make_problem());
-  const DirectResult r = transcribe(bvp);
+  const DirectResult r = transcribe(bvp, threads);
   return outcome_of(r, r.phases.empty() ? 0.0 : final_radius(r));
 }
 
@@ -96,9 +96,9 @@ std::vector<Case> orbit_cases(const std::vector<int>& threads, bool quick) {
        [=]() { return collocation(tolerance, CollocationScheme::kHermiteSimpson); }},
       {kProblem, "collocation_lobatto5", 1, kReference,
        [=]() { return collocation(tolerance, CollocationScheme::kLobatto5); }},
-      {kProblem, "direct", 1, kReference, direct},
       {kProblem, "direct+indirect", 1, kReference, [=]() { return direct_then_indirect(tolerance); }},
   };
+  for (int t : threads) cases.push_back({kProblem, "direct", t, kReference, [=]() { return direct(t); }});
   for (int t : threads)
     cases.push_back({kProblem, "shooting", t, kReference, [=]() { return shooting(t, segments); }});
   return cases;

@@ -6,7 +6,7 @@
 // (3 burns, minimum time) and `vls-4stage` (4 burns and a coast, maximum
 // final mass: the sweep's problem). Direct → collocation handoff (the
 // reference: the driver's default path, the indirect optimum) and direct
-// alone. Each row's time includes libopt::verify.
+// alone, its evaluations on each thread count. Each row's time includes libopt::verify.
 #include <cmath>
 #include <string>
 #include <utility>
@@ -26,7 +26,7 @@ using namespace libopt;
 // The vls_ascent driver's guess nodes per phase and collocation defect.
 constexpr int kGuessNodes = 11;
 
-Outcome ascent3d(const std::string& configuration, SolveMethod method) {
+Outcome ascent3d(const std::string& configuration, SolveMethod method, int threads = 1) {
   const vls::Configuration c = vls::named_configuration(configuration);
   const double inclination = std::abs(vls::pad_latitude_rad(c));
   const double radius = c.mission.target_radius_m;
@@ -39,7 +39,7 @@ Outcome ascent3d(const std::string& configuration, SolveMethod method) {
   o.guess_points = kGuessNodes;
   o.collocation.residual_tolerance = 1e-6;
   o.collocation.newton.max_iterations = 40;
-  o.direct = direct_options();  // 21 nodes, as the driver's
+  o.direct = direct_options(threads);  // 21 nodes, as the driver's
   const SolveResult r = solve(problem, o, &guess);
   Outcome out = outcome_of(r);
   if (!r.trajectory.phases.empty()) {
@@ -51,7 +51,7 @@ Outcome ascent3d(const std::string& configuration, SolveMethod method) {
 
 }  // namespace
 
-std::vector<Case> vls3d_cases() {
+std::vector<Case> vls3d_cases(const std::vector<int>& threads) {
   std::vector<Case> cases;
   for (const auto& [problem, configuration] :
        {std::pair<std::string, std::string>{"vls3d", "thesis"}, {"vls3d_4stage", "vls-4stage"}}) {
@@ -59,7 +59,8 @@ std::vector<Case> vls3d_cases() {
     const std::string c = configuration;
     cases.push_back({problem, "direct+indirect", 1, reference,
                      [c]() { return ascent3d(c, SolveMethod::kDirectThenCollocation); }});
-    cases.push_back({problem, "direct", 1, reference, [c]() { return ascent3d(c, SolveMethod::kDirect); }});
+    for (int t : threads)
+      cases.push_back({problem, "direct", t, reference, [c, t]() { return ascent3d(c, SolveMethod::kDirect, t); }});
   }
   return cases;
 }

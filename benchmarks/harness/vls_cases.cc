@@ -1,8 +1,8 @@
 // VLS ascent, thesis configuration, through the one-call libopt::solve on
 // the problem's statement and its cold-start guess: collocation (the
 // reference; continuation along aero_scale if the cold start fails),
-// direct Ipopt, direct → indirect handoff, multiple shooting per thread
-// count (from the collocation solution: its time and counts include that
+// direct → indirect handoff, direct Ipopt (its evaluations on each thread
+// count) and multiple shooting per thread count (from the collocation solution: its time and counts include that
 // serial solve), and kAuto with no guess at all. Each row's time includes
 // libopt::verify (CVODES re-simulation).
 #include "cases.h"
@@ -30,7 +30,7 @@ Outcome ascent(SolveMethod method, int threads, bool cold_guess) {
   o.collocation.residual_tolerance = 1e-6;
   o.collocation.newton.max_iterations = 40;
   o.shooting.threads = threads;
-  o.direct = direct_options();
+  o.direct = direct_options(method == SolveMethod::kDirect ? threads : 1);
   const Guess guess = vls::cold_start_guess(c, problem);
   const SolveResult r = solve(problem, o, cold_guess ? &guess : nullptr);
   Outcome out = outcome_of(r);
@@ -47,11 +47,12 @@ std::vector<Case> vls_cases(const std::vector<int>& threads) {
   std::vector<Case> cases;
   cases.push_back({kProblem, "collocation", 1, kReference,
                    []() { return ascent(SolveMethod::kCollocation, 1, true); }});
-  cases.push_back({kProblem, "direct", 1, kReference, []() { return ascent(SolveMethod::kDirect, 1, true); }});
   cases.push_back({kProblem, "direct+indirect", 1, kReference,
                    []() { return ascent(SolveMethod::kDirectThenCollocation, 1, true); }});
   cases.push_back({kProblem, "solve_auto_no_guess", 1, kReference,
                    []() { return ascent(SolveMethod::kAuto, 1, false); }});
+  for (int t : threads)
+    cases.push_back({kProblem, "direct", t, kReference, [=]() { return ascent(SolveMethod::kDirect, t, true); }});
   for (int t : threads)
     cases.push_back({kProblem, "shooting", t, kReference, [=]() { return ascent(SolveMethod::kShooting, t, true); }});
   return cases;

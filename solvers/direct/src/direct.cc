@@ -297,8 +297,11 @@ DirectResult solve_direct(const OcpProblem& problem, const std::vector<StateGues
   }
 
   sum.threads = resolve_thread_count(options.threads);
-  // One pool for every mesh's Ipopt solve (none on one thread).
+  // One pool, and one timing of each kind of evaluation, for every mesh's
+  // Ipopt solve (none on one thread).
   std::unique_ptr<TaskPool> pool = sum.threads > 1 ? std::make_unique<TaskPool>(sum.threads) : nullptr;
+  direct_internal::EvaluationPools pools;
+  pools.first.pool = pools.hessian.pool = pool.get();
   IpoptRun run;
   DirectOptions solve_options = options;
   // Multipliers of the previous mesh's solution, interpolated (none on the
@@ -309,7 +312,7 @@ DirectResult solve_direct(const OcpProblem& problem, const std::vector<StateGues
            "direct: solving on " + std::to_string(total_nodes(mesh)) + " nodes (" +
                std::to_string(nlp->num_variables()) + " variables, " +
                std::to_string(nlp->num_constraints()) + " constraints)");
-    run = direct_internal::run_ipopt(*nlp, x0, solve_options, pool.get(), warm.get());
+    run = direct_internal::run_ipopt(*nlp, x0, solve_options, &pools, warm.get());
     count_evaluations(run, &sum);
     const bool hessian_nan = run.status == Status::kNanDetected && run.hessian_failed;
     // (Not after the iteration limit: that is the caller's budget.)
@@ -328,7 +331,7 @@ DirectResult solve_direct(const OcpProblem& problem, const std::vector<StateGues
       solve_options.exact_hessian = false;
       log_if(options.log, LogLevel::kWarning,
              "direct: " + sum.hessian_fallback_reason + "; retrying with the limited-memory approximation");
-      run = direct_internal::run_ipopt(*nlp, x0, solve_options, pool.get());
+      run = direct_internal::run_ipopt(*nlp, x0, solve_options, &pools);
       count_evaluations(run, &sum);
     }
     sum.iterations += run.iterations;

@@ -61,11 +61,11 @@ class LogJournal final : public Ipopt::Journal {
 // The TNLP view of a Transcription; holds the per-solve memory.
 class TranscriptionTnlp final : public Ipopt::TNLP {
  public:
-  TranscriptionTnlp(const Transcription& nlp, const Eigen::VectorXd& start, TaskPool* pool,
+  TranscriptionTnlp(const Transcription& nlp, const Eigen::VectorXd& start, EvaluationPools* pools,
                     const WarmStart* warm, IpoptRun* run)
       : nlp_(nlp), start_(start), warm_(warm), run_(run) {
-    ws_.pool = pool;
-    scratch_.pool = pool;
+    ws_.pool = pools ? &pools->first : nullptr;
+    scratch_.pool = pools ? &pools->hessian : nullptr;
   }
 
   bool get_nlp_info(Ipopt::Index& n, Ipopt::Index& m, Ipopt::Index& nnz_jac_g,
@@ -247,7 +247,7 @@ Mapped map_status(Ipopt::ApplicationReturnStatus s) {
 
 // One Ipopt solve (run_ipopt without its timer).
 IpoptRun run_ipopt_untimed(const Transcription& nlp, const Eigen::VectorXd& start,
-                           const DirectOptions& options, TaskPool* pool, const WarmStart* warm) {
+                           const DirectOptions& options, EvaluationPools* pools, const WarmStart* warm) {
   IpoptRun run;
   Ipopt::SmartPtr<Ipopt::IpoptApplication> app = new Ipopt::IpoptApplication(false);
   if (options.log && options.print_level > 0) {
@@ -309,7 +309,7 @@ IpoptRun run_ipopt_untimed(const Transcription& nlp, const Eigen::VectorXd& star
     run.message = std::string("Ipopt initialisation failed: ") + m.message;
     return run;
   }
-  Ipopt::SmartPtr<TranscriptionTnlp> tnlp = new TranscriptionTnlp(nlp, start, pool, warm, &run);
+  Ipopt::SmartPtr<TranscriptionTnlp> tnlp = new TranscriptionTnlp(nlp, start, pools, warm, &run);
   status = app->OptimizeTNLP(Ipopt::SmartPtr<Ipopt::TNLP>(GetRawPtr(tnlp)));
   const Mapped m = map_status(status);
   run.status = m.status;
@@ -332,10 +332,10 @@ IpoptRun run_ipopt_untimed(const Transcription& nlp, const Eigen::VectorXd& star
 
 }  // namespace
 
-IpoptRun run_ipopt(const Transcription& nlp, const Eigen::VectorXd& start,
-                   const DirectOptions& options, TaskPool* pool, const WarmStart* warm) {
+IpoptRun run_ipopt(const Transcription& nlp, const Eigen::VectorXd& start, const DirectOptions& options,
+                   EvaluationPools* pools, const WarmStart* warm) {
   const auto t0 = std::chrono::steady_clock::now();
-  IpoptRun run = run_ipopt_untimed(nlp, start, options, pool, warm);
+  IpoptRun run = run_ipopt_untimed(nlp, start, options, pools, warm);
   run.ipopt_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count() -
                      run.evaluation_time_s;
   return run;

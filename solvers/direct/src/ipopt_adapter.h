@@ -29,10 +29,10 @@ struct IpoptRun {
   std::string non_finite;       // where a function first returned NaN/Inf (see Workspace)
 };
 
-// `pool` null: the evaluations on the calling thread. `warm` null:
+// `pools` null: the evaluations on the calling thread. `warm` null:
 // Ipopt's own initialisation (least-squares constraint multipliers, bound
 // multipliers 1).
-IpoptRun run_ipopt(const Transcription& nlp, const Eigen::VectorXd& start,
-                   const DirectOptions& options, TaskPool* pool, const WarmStart* warm = nullptr);
+IpoptRun run_ipopt(const Transcription& nlp, const Eigen::VectorXd& start, const DirectOptions& options,
+                   EvaluationPools* pools, const WarmStart* warm = nullptr);
 
 }  // namespace libopt::direct_internal

@@ -1,6 +1,7 @@
 #include "transcription.h"
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <limits>
@@ -22,6 +23,10 @@ double finite_or_big(double v) {
   if (v == kInf) return 2e19;
   if (v == -kInf) return -2e19;
   return v;
+}
+
+double seconds_since(std::chrono::steady_clock::time_point t0) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 }
 
 double clamp_into(double v, double lo, double hi) { return std::min(std::max(v, lo), hi); }
@@ -409,13 +414,16 @@ bool Transcription::evaluate_first(const double* x, Workspace* ws) const {
     phase_times(k, x, &ta[k], &tb[k]);
     ws->points[k].resize(num_points(k));
   }
-  for_each_point(ws->pool, p, [&](int, int k, int i) {
+  const auto t0 = std::chrono::steady_clock::now();
+  TaskPool* pool = ws->pool ? ws->pool->use() : nullptr;
+  for_each_point(pool, p, [&](int, int k, int i) {
     const Phase& ph = phases_[k];
     const double t = ta[k] + ph.tau_points(i) * (tb[k] - ta[k]);
     Eigen::Map<const Eigen::VectorXd> xs(x + state_index(k, i), ph.n);
     Eigen::Map<const Eigen::VectorXd> u(x + control_index(k, i), ph.m);
     ph.sp.evaluate(t, xs, u, DerivativeOrder::kFirst, PhaseVariables::kAll, nullptr, &ws->points[k][i]);
   });
+  if (ws->pool) ws->pool->observe(seconds_since(t0));
   bool finite = true;
   for (int k = 0; k < N && finite; ++k)
     for (int i = 0; i < num_points(k) && finite; ++i) {
@@ -555,7 +563,8 @@ void Transcription::jacobian_structure(int* rows, int* cols) const {
 bool Transcription::jacobian_values(const double* x, Workspace* ws, double* values) const {
   if (!evaluate_first(x, ws)) return false;
   const int nq = num_free_parameters();
-  ws->blocks.resize(ws->pool ? ws->pool->threads() : 1);
+  TaskPool* pool = ws->pool ? ws->pool->use() : nullptr;
+  ws->blocks.resize(pool ? pool->threads() : 1);
   std::vector<double> hs(num_phases());
   for (int k = 0; k < num_phases(); ++k) {
     double ta, tb;
@@ -564,7 +573,7 @@ bool Transcription::jacobian_values(const double* x, Workspace* ws, double* valu
   }
   // The defect rows of each interval: a dense block over the interval's
   // three points, the phase's free end times and the free parameters.
-  for_each_interval(ws->pool, [&](int worker, int k, int j) {
+  for_each_interval(pool, [&](int worker, int k, int j) {
     const Phase& ph = phases_[k];
     const double h = hs[k];
     const int n = ph.n, nz = ph.nz;
@@ -758,16 +767,19 @@ bool Transcription::hessian_values(const double* x, double obj_factor, const dou
   const int nq = num_free_parameters();
   // The points' blocks (in parallel when there is a pool), then summed in
   // point order here.
-  sc.workers.resize(sc.pool ? sc.pool->threads() : 1);
+  TaskPool* pool = sc.pool ? sc.pool->use() : nullptr;
+  sc.workers.resize(pool ? pool->threads() : 1);
   sc.local.resize(num_phases());
   sc.finite.resize(num_phases());
   for (int k = 0; k < num_phases(); ++k) {
     sc.local[k].resize(num_points(k));
     sc.finite[k].resize(num_points(k));
   }
-  for_each_point(sc.pool, p, [&](int worker, int k, int i) {
+  const auto t0 = std::chrono::steady_clock::now();
+  for_each_point(pool, p, [&](int worker, int k, int i) {
     sc.finite[k][i] = point_hessian(k, i, x, obj_factor, lambda, p, &sc.workers[worker], &sc.local[k][i]);
   });
+  if (sc.pool) sc.pool->observe(seconds_since(t0));
   for (int k = 0; k < num_phases(); ++k)
     for (int i = 0; i < num_points(k); ++i) {
       if (!sc.finite[k][i]) return false;

@@ -5,6 +5,7 @@
 // against finite differences. Const after construction: evaluations write
 // only to their outputs and to the caller-owned Workspace.
 
+#include <algorithm>
 #include <string>
 #include <utility>
 #include <vector>
@@ -23,11 +24,43 @@ namespace libopt::direct_internal {
 // DirectOptions::threads): each point's evaluation writes only its own
 // slot, and everything summed over points (objective, gradient, Hessian) is
 // summed afterwards in point order on the calling thread, so the values do
-// not depend on the thread count, bit for bit.
+// not depend on the thread count, bit for bit. Whether the pool pays
+// depends on the problem: handing out work costs some 10 µs, while an
+// evaluation takes from 20 µs (the orbit transfer, slower on 2 threads) to
+// milliseconds (the 3-D ascent's Hessian). So each kind of evaluation is
+// timed both ways on its first calls of a solve and then runs the faster
+// way (one gate per kind, kept across the solve's meshes); which way it
+// runs never changes a value.
+struct PoolGate {
+  static constexpr int kTrials = 2;  // timed calls each way (the faster of each kept)
+  TaskPool* pool = nullptr;          // null: always serial
+  bool always = false;               // the pool from the first call (tests)
+  int calls = 0;
+  double serial_s = 1e300, parallel_s = 1e300;
+  TaskPool* use() const {
+    if (!pool || always) return pool;
+    if (calls < kTrials) return nullptr;
+    if (calls < 2 * kTrials) return pool;
+    return parallel_s < serial_s ? pool : nullptr;
+  }
+  // After a call that ran the way use() said, in `seconds`.
+  void observe(double seconds) {
+    if (!pool || always || calls >= 2 * kTrials) return;
+    double& best = calls < kTrials ? serial_s : parallel_s;
+    best = std::min(best, seconds);
+    ++calls;
+  }
+};
+
+// The gates of one solve: first-order evaluations (with the Jacobian's
+// interval blocks) and Lagrangian Hessians.
+struct EvaluationPools {
+  PoolGate first, hessian;
+};
 
 // Per-solve evaluation memory (first-order point and event evaluations).
 struct Workspace {
-  TaskPool* pool = nullptr;  // null: the points one after another
+  PoolGate* pool = nullptr;  // for the points' evaluations and the Jacobian's blocks (null: serial)
   std::vector<std::vector<PhaseEvaluation>> points;  // [phase][point]
   std::vector<EventEvaluation> events;
   std::vector<Eigen::VectorXd> x_minus, x_plus;  // event states, per event
@@ -51,7 +84,7 @@ struct PointHessianScratch {
 // Memory of the Hessian evaluation, kept across calls so that the
 // callback does not allocate once the sizes are known.
 struct HessianScratch {
-  TaskPool* pool = nullptr;                  // null: the points one after another
+  PoolGate* pool = nullptr;  // null: serial
   std::vector<PointHessianScratch> workers;  // one per pool thread
   std::vector<std::vector<Eigen::MatrixXd>> local;  // [phase][point]: its block on its local variables
   std::vector<std::vector<char>> finite;            // [phase][point]

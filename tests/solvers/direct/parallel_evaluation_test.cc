@@ -38,10 +38,12 @@ struct Values {
 Values evaluate(const Transcription& nlp, const Eigen::VectorXd& x, const Eigen::VectorXd& lambda,
                 TaskPool* pool) {
   Values v;
+  direct_internal::EvaluationPools pools;  // the pool from the first evaluation on
+  pools.first = pools.hessian = {pool, /*always=*/true};
   Workspace ws;
-  ws.pool = pool;
+  ws.pool = &pools.first;
   HessianScratch hs;
-  hs.pool = pool;
+  hs.pool = &pools.hessian;
   v.grad.resize(nlp.num_variables());
   v.g.resize(nlp.num_constraints());
   v.jac.resize(nlp.jacobian_nonzeros());

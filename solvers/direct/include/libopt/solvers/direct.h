@@ -103,9 +103,12 @@ struct DirectOptions {
   // threads − 1 workers; 0: one per hardware thread. The values, and so
   // Ipopt's iterates, are the same bit for bit for any count: every point
   // is evaluated alone and the sums over points are taken in point order
-  // on the calling thread. The problem's functions must then be safe to
-  // call concurrently (as for multiple shooting): const, no shared
-  // mutable state. Ipopt itself (MUMPS) stays on the calling thread.
+  // on the calling thread. Each kind of evaluation (first order, Hessian)
+  // is timed on its first calls with and without the workers and then runs
+  // the faster way: on small problems (the orbit transfer, 20 µs an
+  // evaluation) handing out work costs more than it saves. The problem's functions must be safe to call
+  // concurrently (as for multiple shooting): const, no shared mutable
+  // state. Ipopt itself (MUMPS) stays on the calling thread.
   int threads = 1;
   int print_level = 0;            // Ipopt print_level (0..12), sent to `log`
   LogCallback log;
