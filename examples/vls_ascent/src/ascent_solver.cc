@@ -49,6 +49,7 @@ libopt::SolveOptions solve_options(const SolveOptions& o) {
   s.collocation.newton.max_iterations = 40;
   s.shooting.segments_per_phase = o.shooting_segments;
   s.shooting.threads = o.threads;
+  s.direct.threads = o.threads;  // its point evaluations (the same answer on any count)
   s.direct.nodes = 21;
   s.direct.max_iterations = o.direct_max_iterations;
   if (o.problem.max_dynamic_pressure_pa > 0) {

@@ -220,7 +220,7 @@ void with_ad_type(int nv, F&& f) {
     }
     // An AD scalar's cost grows with its slots (a second-order one as their
     // square): a class between 8 and a large declared size saves on phases
-    // of 9 to 12 variables (e.g. 7 states, 2 controls, time, a parameter).
+    // of 9 to 12 variables (e.g. the 3-D ascent: 7 states, 2 controls, time).
     if constexpr (Large > 12) {
       if (nv <= 12) {
         f(AdFixed2<12>());
