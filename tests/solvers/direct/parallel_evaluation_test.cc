@@ -97,6 +97,27 @@ OcpProblem vls3d_problem() {
                               c.mission.target_radius_m);
 }
 
+// One solve on 1 thread and one on 2 (whose first evaluations are timed
+// serially and on the pool, then run the faster way): the same iterates.
+void check_same_solve(const OcpProblem& ocp, const std::vector<StateGuess>& guess) {
+  DirectOptions one;
+  const DirectResult a = solve_direct(ocp, &guess, one);
+  REQUIRE(a.status == Status::kConverged);
+  DirectOptions two = one;
+  two.threads = 2;
+  const DirectResult b = solve_direct(ocp, &guess, two);
+  REQUIRE(b.status == Status::kConverged);
+  CHECK(a.summary.threads == 1);
+  CHECK(b.summary.threads == 2);
+  CHECK(b.summary.iterations == a.summary.iterations);
+  CHECK(b.summary.mesh_nodes == a.summary.mesh_nodes);
+  CHECK(b.summary.objective == a.summary.objective);
+  for (int k = 0; k < ocp.num_phases(); ++k) {
+    CHECK(b.phases[k].x == a.phases[k].x);
+    CHECK(b.phases[k].u == a.phases[k].u);
+  }
+}
+
 }  // namespace
 
 TEST_CASE("direct parallel evaluation: the same values, bit for bit, on any thread count") {
@@ -137,40 +158,15 @@ TEST_CASE("direct parallel evaluation: a non-finite point is reported as on one 
 
 TEST_CASE("direct: threads gives the same solve, iterate for iterate") {
   SECTION("orbit transfer with refinement") {
-    const OcpProblem ocp = orbit_raising::make_problem();
-    const std::vector<StateGuess> guess = {orbit_raising::spiral_state_guess()};
-    DirectOptions one;
-    const DirectResult a = solve_direct(ocp, &guess, one);
-    REQUIRE(a.status == Status::kConverged);
-    DirectOptions two = one;
-    two.threads = 2;
-    const DirectResult b = solve_direct(ocp, &guess, two);
-    REQUIRE(b.status == Status::kConverged);
-    CHECK(b.summary.threads == 2);
-    CHECK(a.summary.threads == 1);
-    CHECK(b.summary.iterations == a.summary.iterations);
-    CHECK(b.summary.mesh_nodes == a.summary.mesh_nodes);
-    CHECK(b.summary.objective == a.summary.objective);
-    CHECK(b.phases[0].x == a.phases[0].x);
-    CHECK(b.phases[0].u == a.phases[0].u);
+    check_same_solve(orbit_raising::make_problem(), {orbit_raising::spiral_state_guess()});
   }
   SECTION("3-D VLS, four burns and a coast, from its cold-start guess") {
     const vls::Configuration c = vls::named_configuration("vls-4stage");
     const double inclination = std::abs(vls::pad_latitude_rad(c)), radius = c.mission.target_radius_m;
     const OcpProblem ocp = vls3d_problem();
-    const std::vector<StateGuess> guess =
-        vls::initial_guess_3d(c, ocp, inclination, radius, vls::Ascent3dOptions{}, vls::AzimuthBranch::kNorthward, 11)
-            .state_guesses();
-    DirectOptions one;
-    const DirectResult a = solve_direct(ocp, &guess, one);
-    REQUIRE(a.status == Status::kConverged);
-    DirectOptions two = one;
-    two.threads = 2;
-    const DirectResult b = solve_direct(ocp, &guess, two);
-    REQUIRE(b.status == Status::kConverged);
-    CHECK(b.summary.iterations == a.summary.iterations);
-    CHECK(b.summary.objective == a.summary.objective);
-    for (int k = 0; k < ocp.num_phases(); ++k) CHECK(b.phases[k].x == a.phases[k].x);
+    check_same_solve(ocp, vls::initial_guess_3d(c, ocp, inclination, radius, vls::Ascent3dOptions{},
+                                                vls::AzimuthBranch::kNorthward, 11)
+                              .state_guesses());
   }
 }
 
@@ -184,4 +180,24 @@ TEST_CASE("direct: a thread count out of range is invalid input with a message")
   CHECK(o.validate(&why));
   const DirectResult r = solve_direct(orbit_raising::make_problem(), nullptr, o);
   CHECK(r.summary.threads >= 1);
+}
+
+TEST_CASE("direct parallel evaluation: the gate times both ways, then keeps the faster") {
+  TaskPool pool(2);
+  for (bool parallel_faster : {true, false}) {
+    direct_internal::PoolGate gate;
+    gate.pool = &pool;
+    for (int i = 0; i < direct_internal::PoolGate::kTrials; ++i) {
+      CHECK(gate.use() == nullptr);  // serial trials first
+      gate.observe(1e-3);
+    }
+    for (int i = 0; i < direct_internal::PoolGate::kTrials; ++i) {
+      CHECK(gate.use() == &pool);
+      gate.observe(parallel_faster ? 5e-4 : 2e-3);
+    }
+    for (int i = 0; i < 3; ++i) CHECK(gate.use() == (parallel_faster ? &pool : nullptr));
+  }
+  direct_internal::PoolGate none;  // no pool: always serial
+  none.observe(1.0);
+  CHECK(none.use() == nullptr);
 }
