@@ -1,9 +1,32 @@
 #include "libopt/scaling.h"
 
+#include <vector>
+
 namespace libopt {
 
 namespace {
 thread_local const Eigen::VectorXd* g_parameter_override = nullptr;
+
+// Per-thread scratch that keeps its storage across evaluations of phases
+// and events of different sizes (a vector resized in turn between two
+// sizes would reallocate every time): one entry per size met, found by a
+// linear search over the few there are.
+Eigen::VectorXd& sized(std::vector<Eigen::VectorXd>& cache, Eigen::Index n) {
+  for (Eigen::VectorXd& v : cache)
+    if (v.size() == n) return v;
+  cache.emplace_back(n);
+  return cache.back();
+}
+
+PhaseWeights& sized(std::vector<PhaseWeights>& cache, Eigen::Index n, Eigen::Index ng) {
+  for (PhaseWeights& w : cache)
+    if (w.dynamics.size() == n && w.path_constraints.size() == ng) return w;
+  cache.emplace_back();
+  cache.back().dynamics.resize(n);
+  cache.back().path_constraints.resize(ng);
+  return cache.back();
+}
+
 }  // namespace
 
 ParameterOverride::ParameterOverride(const Eigen::VectorXd* parameters)
@@ -59,27 +82,28 @@ void ScaledPhase::evaluate(double t, const Eigen::Ref<const Eigen::VectorXd>& x,
   // Called at every collocation point and in every step of the control
   // solve: the scratch vectors are reused per thread (any size) and
   // the scaling is applied in place, so that nothing is allocated here.
-  thread_local Eigen::VectorXd xp;  // keeps its storage: no allocation per call
+  thread_local std::vector<Eigen::VectorXd> xp_cache, c_cache;
+  Eigen::VectorXd& xp = sized(xp_cache, x.size());
   xp = x.cwiseProduct(D_);
-  // S̃ = w_L L̃ + w_fᵀ f̃ + w_gᵀ g̃ equals S with these physical weights
-  // (reused per thread: their vectors keep their storage).
-  thread_local PhaseWeights physical;
+  // S̃ = w_L L̃ + w_fᵀ f̃ + w_gᵀ g̃ equals S with these physical weights.
+  thread_local std::vector<PhaseWeights> weights_cache;
   const bool weighted = weights && order == DerivativeOrder::kSecond;
+  PhaseWeights* physical = nullptr;
   if (weighted) {
-    physical.running_cost = weights->running_cost * T_ / J_;
-    physical.dynamics.resize(weights->dynamics.size());
+    physical = &sized(weights_cache, weights->dynamics.size(), weights->path_constraints.size());
+    physical->running_cost = weights->running_cost * T_ / J_;
     for (Eigen::Index i = 0; i < weights->dynamics.size(); ++i)
-      physical.dynamics(i) = T_ * weights->dynamics(i) / D_(i);
-    physical.path_constraints = weights->path_constraints;
+      physical->dynamics(i) = T_ * weights->dynamics(i) / D_(i);
+    physical->path_constraints = weights->path_constraints;
   }
-  model_->evaluate(T_ * t, xp, u, ParameterOverride::active(p_), order, vars, weighted ? &physical : nullptr, out);
+  model_->evaluate(T_ * t, xp, u, ParameterOverride::active(p_), order, vars, physical, out);
   for (int i = 0; i < n_; ++i) out->f(i) *= T_ / D_(i);
   out->L *= T_ / J_;
   if (order == DerivativeOrder::kValue) return;
   // Chain factors of the derivative columns: x̃ → D, t̃ → T.
   const int nv = static_cast<int>(out->df.cols());
-  thread_local Eigen::VectorXd c;
-  c.setOnes(nv);
+  Eigen::VectorXd& c = sized(c_cache, nv);
+  c.setOnes();
   if (vars == PhaseVariables::kAll) {
     c.head(n_) = D_;
     c(n_ + m_) = T_;
@@ -112,24 +136,39 @@ void ScaledEvent::evaluate(double t, const Eigen::Ref<const Eigen::VectorXd>& x_
                            const Eigen::Ref<const Eigen::VectorXd>& x_plus,
                            DerivativeOrder order, double cost_weight, const Eigen::VectorXd* nu,
                            EventEvaluation* out) const {
-  Eigen::VectorXd nu_physical;
-  if (nu) nu_physical = nu->cwiseQuotient(C_);
-  model_->evaluate(T_ * t, x_minus.cwiseProduct(Dm_), x_plus.cwiseProduct(Dp_),
-                   ParameterOverride::active(p_), order,
-                   cost_weight / J_, nu ? &nu_physical : nullptr, out);
-  out->psi = out->psi.cwiseQuotient(C_);
+  // As ScaledPhase::evaluate: per-thread scratch and in-place scaling, so
+  // that the direct transcription's callbacks allocate nothing.
+  thread_local std::vector<Eigen::VectorXd> nu_cache, xm_cache, xp_cache, c_cache;
+  Eigen::VectorXd* nu_physical = nullptr;
+  if (nu) {
+    nu_physical = &sized(nu_cache, nu->size());
+    *nu_physical = nu->cwiseQuotient(C_);
+  }
+  Eigen::VectorXd& xm = sized(xm_cache, x_minus.size());
+  Eigen::VectorXd& xp = sized(xp_cache, x_plus.size());
+  xm = x_minus.cwiseProduct(Dm_);
+  xp = x_plus.cwiseProduct(Dp_);
+  model_->evaluate(T_ * t, xm, xp, ParameterOverride::active(p_), order, cost_weight / J_, nu_physical, out);
+  out->psi.array() /= C_.array();
   out->phi /= J_;
   if (order == DerivativeOrder::kValue) return;
   const int nm = num_minus(), npl = num_plus();
-  Eigen::VectorXd c = Eigen::VectorXd::Ones(out->dpsi.cols());
+  Eigen::VectorXd& c = sized(c_cache, out->dpsi.cols());
+  c.setOnes();
   c(0) = T_;
   c.segment(1, nm) = Dm_;
   c.segment(1 + nm, npl) = Dp_;
   c.tail(ps_.size()) = ps_;
-  out->dpsi = C_.cwiseInverse().asDiagonal() * out->dpsi * c.asDiagonal();
-  out->dphi = (out->dphi * c.asDiagonal()) / J_;
+  // The products in the order of diag(1/C) · ∂ψ · diag(c), ∂φ · diag(c) / J
+  // and diag(c) · H · diag(c), so that the values are those of the
+  // expression forms, bit for bit.
+  for (Eigen::Index j = 0; j < out->dpsi.cols(); ++j) {
+    for (Eigen::Index i = 0; i < out->dpsi.rows(); ++i) out->dpsi(i, j) = (1.0 / C_(i)) * out->dpsi(i, j) * c(j);
+    out->dphi(j) = out->dphi(j) * c(j) / J_;
+  }
   if (order == DerivativeOrder::kSecond) {
-    out->hessian = c.asDiagonal() * out->hessian * c.asDiagonal();
+    for (Eigen::Index j = 0; j < out->hessian.cols(); ++j)
+      for (Eigen::Index i = 0; i < out->hessian.rows(); ++i) out->hessian(i, j) = c(i) * out->hessian(i, j) * c(j);
   }
 }
 

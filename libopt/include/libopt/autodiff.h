@@ -73,3 +73,25 @@ template <int N>
 double value_of(const Jet2<N>& x) { return x.value(); }
 
 }  // namespace libopt
+
+namespace Eigen {
+
+// atan2 of two fixed-size first-order AD scalars, in their own type.
+// Eigen's overload returns a dynamically sized derivative vector, so every
+// call would allocate (the direct transcription's callbacks allocate
+// nothing: tests/solvers/direct/callback_allocations.cc). The arithmetic
+// is Eigen's, term for term: the same values. Found by argument-dependent
+// lookup and preferred as the more specialised template when both
+// arguments are of this type (not expressions: write atan2(T(a), T(b))).
+template <int N>
+inline AutoDiffScalar<Matrix<double, N, 1>> atan2(const AutoDiffScalar<Matrix<double, N, 1>>& a,
+                                                 const AutoDiffScalar<Matrix<double, N, 1>>& b) {
+  using std::atan2;
+  AutoDiffScalar<Matrix<double, N, 1>> ret;
+  ret.value() = atan2(a.value(), b.value());
+  const double squared_hypot = a.value() * a.value() + b.value() * b.value();
+  ret.derivatives() = (a.derivatives() * b.value() - a.value() * b.derivatives()) / squared_hypot;
+  return ret;
+}
+
+}  // namespace Eigen

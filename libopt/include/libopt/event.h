@@ -19,6 +19,7 @@
 #include <memory>
 #include <type_traits>
 #include <utility>
+#include <vector>
 
 #include <Eigen/Core>
 
@@ -77,7 +78,8 @@ class EventAdapter final : public EventModel {
                 const Eigen::Ref<const Eigen::VectorXd>& p, DerivativeOrder order,
                 double cost_weight, const Eigen::VectorXd* nu,
                 EventEvaluation* out) const override {
-    // Derivatives in the smallest AD type for 1 + |x⁻| + |x⁺| + |p| variables.
+    // Derivatives in the smallest AD type for 1 + |x⁻| + |x⁺| + |p| variables
+    // (an event type may declare kMaxAdVariables, as a phase type does).
     const int nv = static_cast<int>(1 + x_minus.size() + x_plus.size() + p.size());
     switch (order) {
       case DerivativeOrder::kValue:
@@ -94,12 +96,12 @@ class EventAdapter final : public EventModel {
         }
         break;
       case DerivativeOrder::kFirst:
-        internal::with_ad_type<1>(nv, [&](auto s) {
+        internal::with_ad_type<1, internal::DeclaredAdVariables<UserEvent>::value>(nv, [&](auto s) {
           evaluate_ad<decltype(s)>(t, x_minus, x_plus, p, cost_weight, nu, out);
         });
         break;
       case DerivativeOrder::kSecond:
-        internal::with_ad_type<2>(nv, [&](auto s) {
+        internal::with_ad_type<2, internal::DeclaredAdVariables<UserEvent>::value>(nv, [&](auto s) {
           evaluate_ad<decltype(s)>(t, x_minus, x_plus, p, cost_weight, nu, out);
         });
         break;
@@ -129,7 +131,7 @@ class EventAdapter final : public EventModel {
     const int nm = static_cast<int>(x_minus.size()), npl = static_cast<int>(x_plus.size()),
               np = static_cast<int>(p.size());
     const int nv = values_only ? 0 : 1 + nm + npl + np;
-    internal::AdScratch<S, 1>& scratch = internal::AdScratch<S, 1>::get();
+    internal::AdScratch<S, 1>& scratch = internal::AdScratch<S, 1>::get({nm, npl, np, num_constraints()});
     Vec<S>&xm = scratch.a, &xp = scratch.b, &ps = scratch.c, &psi = scratch.d;
     S &ts = scratch.s0, &phi = scratch.s1;
     xm.resize(nm);
@@ -153,12 +155,12 @@ class EventAdapter final : public EventModel {
     }
     out->dpsi.resize(nc, nv);
     out->dphi.resize(nv);
-    thread_local Eigen::RowVectorXd row;
-    row.resize(nv);
+    thread_local std::vector<double> row;  // keeps its capacity across events of other sizes
+    row.resize(static_cast<size_t>(nv));
     for (int i = 0; i < nc; ++i) {
       out->psi(i) = internal::ad_value(psi(i));
       internal::ad_gradient(psi(i), nv, row.data());
-      out->dpsi.row(i) = row;
+      out->dpsi.row(i) = Eigen::Map<const Eigen::RowVectorXd>(row.data(), nv);
     }
     out->phi = internal::ad_value(phi);
     internal::ad_gradient(phi, nv, out->dphi.data());

@@ -24,10 +24,12 @@
 //       dynamically sized AD types (any size, slower). See with_ad_type.
 
 #include <algorithm>
+#include <array>
 #include <memory>
 #include <string>
 #include <type_traits>
 #include <utility>
+#include <vector>
 
 #include <Eigen/Core>
 
@@ -237,16 +239,24 @@ void with_ad_type(int nv, F&& f) {
   }
 }
 
-// Vectors of AD scalars reused across evaluations on one thread (per scalar
-// type; Tag keeps phase and event evaluations apart, whose sizes differ),
-// so that evaluating never allocates once the sizes are known.
+// Vectors of AD scalars reused across evaluations on one thread, per
+// scalar type (Tag keeps phase and event evaluations apart) and per pattern
+// of vector sizes (`sizes`, e.g. states, controls, parameters): a vector
+// resized in turn between the sizes of two phases or events would
+// reallocate on every call, so each pattern keeps its own, and evaluating
+// never allocates once the sizes are known.
 template <class S, int Tag = 0>
 struct AdScratch {
   Vec<S> a, b, c, d, e;
   S s0, s1, s2;
-  static AdScratch& get() {
-    thread_local AdScratch scratch;
-    return scratch;
+  std::array<int, 4> sizes{};
+  static AdScratch& get(const std::array<int, 4>& sizes) {
+    thread_local std::vector<std::unique_ptr<AdScratch>> cache;
+    for (const auto& s : cache)
+      if (s->sizes == sizes) return *s;
+    cache.push_back(std::make_unique<AdScratch>());
+    cache.back()->sizes = sizes;
+    return *cache.back();
   }
 };
 
@@ -356,7 +366,7 @@ class PhaseAdapter final : public PhaseModel {
     const int n = num_states(), m = num_controls(), np = static_cast<int>(p.size());
     const bool all = vars == PhaseVariables::kAll && !values_only;
     const int nv = values_only ? 0 : num_variables(vars, np);
-    internal::AdScratch<S>& scratch = internal::AdScratch<S>::get();
+    internal::AdScratch<S>& scratch = internal::AdScratch<S>::get({n, m, np, num_path_constraints()});
     Vec<S>&xs = scratch.a, &us = scratch.b, &ps = scratch.c, &f = scratch.d, &g = scratch.e;
     S &ts = scratch.s0, &L = scratch.s1;
     xs.resize(n);
@@ -386,20 +396,22 @@ class PhaseAdapter final : public PhaseModel {
     out->dL.resize(nv);
     out->g.resize(ng);
     out->dg.resize(ng, nv);
-    // df, dg are column-major: gradients go through a row buffer.
-    thread_local Eigen::RowVectorXd row;
-    row.resize(nv);
+    // df, dg are column-major: gradients go through a row buffer (a
+    // std::vector: it keeps its capacity when phases of fewer variables
+    // follow, so evaluating does not allocate).
+    thread_local std::vector<double> row;
+    row.resize(static_cast<size_t>(nv));
     for (int i = 0; i < n; ++i) {
       out->f(i) = internal::ad_value(f(i));
       internal::ad_gradient(f(i), nv, row.data());
-      out->df.row(i) = row;
+      out->df.row(i) = Eigen::Map<const Eigen::RowVectorXd>(row.data(), nv);
     }
     out->L = internal::ad_value(L);
     internal::ad_gradient(L, nv, out->dL.data());
     for (int i = 0; i < ng; ++i) {
       out->g(i) = internal::ad_value(g(i));
       internal::ad_gradient(g(i), nv, row.data());
-      out->dg.row(i) = row;
+      out->dg.row(i) = Eigen::Map<const Eigen::RowVectorXd>(row.data(), nv);
     }
     if constexpr (internal::kSecondOrder<S>) {
       // Hessian of the weighted sum S = w_L L + w_fᵀ f + w_gᵀ g, formed in

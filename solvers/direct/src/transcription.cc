@@ -186,8 +186,10 @@ Transcription::Transcription(const OcpProblem& problem, std::vector<Eigen::Vecto
     }
   }
   hess_event_.resize(N + 1);
+  event_locals_.resize(N + 1);
   for (int e = 0; e <= N; ++e) {
-    const std::vector<int> loc = event_locals(e);
+    event_locals_[e] = event_locals(e);
+    const std::vector<int>& loc = event_locals_[e];
     for (size_t a = 0; a < loc.size(); ++a)
       for (size_t b = 0; b <= a; ++b) hess_event_[e].push_back(entry(loc[a], loc[b]));
   }
@@ -262,9 +264,14 @@ std::vector<int> Transcription::event_locals(int e) const {
 }
 
 Eigen::VectorXd Transcription::parameters(const double* x) const {
-  Eigen::VectorXd q(static_cast<Eigen::Index>(free_.size()));
-  for (size_t j = 0; j < free_.size(); ++j) q(static_cast<Eigen::Index>(j)) = x[param_var_[j]];
-  return parameters_with_free(*problem_, q);
+  Eigen::VectorXd p;
+  parameters(x, &p);
+  return p;
+}
+
+void Transcription::parameters(const double* x, Eigen::VectorXd* p) const {
+  *p = problem_->parameters();  // into p's storage (no allocation once sized)
+  for (size_t j = 0; j < free_.size(); ++j) (*p)(free_[j]) = param_scale_(static_cast<Eigen::Index>(j)) * x[param_var_[j]];
 }
 
 double Transcription::scaled_event_time(const double* x, int e) const {
@@ -407,9 +414,12 @@ bool Transcription::evaluate_first(const double* x, Workspace* ws) const {
   ws->events.resize(N + 1);
   ws->x_minus.resize(N + 1);
   ws->x_plus.resize(N + 1);
-  const Eigen::VectorXd p = parameters(x);
+  Eigen::VectorXd& p = ws->parameters;
+  parameters(x, &p);
   const ParameterOverride guard(&p);
-  std::vector<double> ta(N), tb(N);
+  std::vector<double>&ta = ws->ta, &tb = ws->tb;
+  ta.resize(N);
+  tb.resize(N);
   for (int k = 0; k < N; ++k) {
     phase_times(k, x, &ta[k], &tb[k]);
     ws->points[k].resize(num_points(k));
@@ -490,7 +500,7 @@ bool Transcription::objective_gradient(const double* x, Workspace* ws, double* g
   if (!evaluate_first(x, ws)) return false;
   std::fill(grad, grad + nvar_, 0.0);
   for (int e = 0; e <= num_phases(); ++e) {
-    const std::vector<int> loc = event_locals(e);
+    const std::vector<int>& loc = event_locals_[e];
     const Eigen::RowVectorXd& d = ws->events[e].dphi;
     int c = 0;
     if (time_var_[e] >= 0) grad[loc[c++]] += d(0);
@@ -564,23 +574,25 @@ bool Transcription::jacobian_values(const double* x, Workspace* ws, double* valu
   if (!evaluate_first(x, ws)) return false;
   const int nq = num_free_parameters();
   TaskPool* pool = ws->pool ? ws->pool->use() : nullptr;
-  ws->blocks.resize(pool ? pool->threads() : 1);
-  std::vector<double> hs(num_phases());
+  std::vector<double>& hs = ws->durations;
+  hs.resize(num_phases());
   for (int k = 0; k < num_phases(); ++k) {
     double ta, tb;
     phase_times(k, x, &ta, &tb);
     hs[k] = tb - ta;
   }
   // The defect rows of each interval: a dense block over the interval's
-  // three points, the phase's free end times and the free parameters.
-  for_each_interval(pool, [&](int worker, int k, int j) {
+  // three points, the phase's free end times and the free parameters,
+  // assembled in place (its nonzeros are stored row by row).
+  for_each_interval(pool, [&](int, int k, int j) {
     const Phase& ph = phases_[k];
     const double h = hs[k];
     const int n = ph.n, nz = ph.nz;
     const int nt = (ph.t0 >= 0) + (ph.t1 >= 0);
     const int L = 3 * nz + nt + nq;
-    Eigen::MatrixXd& block = ws->blocks[worker];
-    block.setZero(2 * n, L);
+    Eigen::Map<Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>> block(
+        values + ph.jac_defect + j * 2 * n * L, 2 * n, L);
+    block.setZero();
     const double dtau = ph.tau_nodes(j + 1) - ph.tau_nodes(j);
     // Linear parts.
     for (int r = 0; r < n; ++r) {
@@ -609,9 +621,6 @@ bool Transcription::jacobian_values(const double* x, Workspace* ws, double* valu
           block.block(part * n, c++, n, 1) -= coef * h * ev.df.col(nz + 1 + free_[q]);
       }
     }
-    double* out = values + ph.jac_defect + j * 2 * n * L;
-    for (int r = 0; r < 2 * n; ++r)
-      for (int c = 0; c < L; ++c) out[r * L + c] = block(r, c);
   });
   for (int k = 0; k < num_phases(); ++k) {
     const Phase& ph = phases_[k];
@@ -762,13 +771,15 @@ bool Transcription::hessian_values(const double* x, double obj_factor, const dou
     for (Eigen::Index a = 0; a < H.rows(); ++a)
       for (Eigen::Index b = 0; b <= a; ++b) values[ids[id++]] += H(a, b);
   };
-  const Eigen::VectorXd p = parameters(x);
+  Eigen::VectorXd& p = sc.parameters;
+  parameters(x, &p);
   const ParameterOverride guard(&p);
   const int nq = num_free_parameters();
   // The points' blocks (in parallel when there is a pool), then summed in
   // point order here.
   TaskPool* pool = sc.pool ? sc.pool->use() : nullptr;
   sc.workers.resize(pool ? pool->threads() : 1);
+  for (auto& phases : sc.workers) phases.resize(num_phases());
   sc.local.resize(num_phases());
   sc.finite.resize(num_phases());
   for (int k = 0; k < num_phases(); ++k) {
@@ -777,7 +788,7 @@ bool Transcription::hessian_values(const double* x, double obj_factor, const dou
   }
   const auto t0 = std::chrono::steady_clock::now();
   for_each_point(pool, p, [&](int worker, int k, int i) {
-    sc.finite[k][i] = point_hessian(k, i, x, obj_factor, lambda, p, &sc.workers[worker], &sc.local[k][i]);
+    sc.finite[k][i] = point_hessian(k, i, x, obj_factor, lambda, p, &sc.workers[worker][k], &sc.local[k][i]);
   });
   if (sc.pool) sc.pool->observe(seconds_since(t0));
   for (int k = 0; k < num_phases(); ++k)
@@ -798,15 +809,18 @@ bool Transcription::hessian_values(const double* x, double obj_factor, const dou
         }
       }
   }
-  EventEvaluation& ee = sc.event;
+  sc.events.resize(num_phases() + 1);
+  sc.nu.resize(num_phases() + 1);
   sc.x_minus.resize(num_phases() + 1);
   sc.x_plus.resize(num_phases() + 1);
   for (int e = 0; e <= num_phases(); ++e) {
+    EventEvaluation& ee = sc.events[e];
     event_states(e, x, &sc.x_minus[e], &sc.x_plus[e]);
     const int nc = events_[e].num_constraints();
-    sc.nu = Eigen::Map<const Eigen::VectorXd>(lambda + event_row_[e], nc);
+    Eigen::VectorXd& nu = sc.nu[e];
+    nu = Eigen::Map<const Eigen::VectorXd>(lambda + event_row_[e], nc);
     events_[e].evaluate(scaled_event_time(x, e), sc.x_minus[e], sc.x_plus[e], DerivativeOrder::kSecond,
-                        obj_factor, &sc.nu, &ee);
+                        obj_factor, &nu, &ee);
     if (!ee.finite) return false;
     const bool free = time_var_[e] >= 0;
     const int nx = static_cast<int>(sc.x_minus[e].size() + sc.x_plus[e].size());
@@ -816,7 +830,8 @@ bool Transcription::hessian_values(const double* x, double obj_factor, const dou
       continue;
     }
     // The local variables (t̃ if free, x̃⁻, x̃⁺, p̃_free) among v = (t̃, x̃⁻, x̃⁺, p).
-    std::vector<int> pick;
+    std::vector<int>& pick = sc.pick;
+    pick.clear();
     for (int a = off; a < 1 + nx; ++a) pick.push_back(a);
     for (int q = 0; q < nq; ++q) pick.push_back(1 + nx + free_[q]);
     const int nl = static_cast<int>(pick.size());

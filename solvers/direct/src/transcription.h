@@ -64,7 +64,8 @@ struct Workspace {
   std::vector<std::vector<PhaseEvaluation>> points;  // [phase][point]
   std::vector<EventEvaluation> events;
   std::vector<Eigen::VectorXd> x_minus, x_plus;  // event states, per event
-  std::vector<Eigen::MatrixXd> blocks;  // per worker: Jacobian of one interval's defects
+  Eigen::VectorXd parameters;                    // all of the statement's, at x
+  std::vector<double> ta, tb, durations;         // per phase: end times, t_b − t_a
   bool valid = false;  // evaluations belong to the current x
   bool finite = true;
   // Where the first non-finite value of the current x came from: phase,
@@ -82,16 +83,20 @@ struct PointHessianScratch {
 };
 
 // Memory of the Hessian evaluation, kept across calls so that the
-// callback does not allocate once the sizes are known.
+// callback does not allocate once the sizes are known (as Workspace for the
+// others: tests/solvers/direct/callback_allocations.cc counts).
 struct HessianScratch {
   PoolGate* pool = nullptr;  // null: serial
-  std::vector<PointHessianScratch> workers;  // one per pool thread
+  // [worker][phase]: per phase, so that its matrices keep their sizes.
+  std::vector<std::vector<PointHessianScratch>> workers;
   std::vector<std::vector<Eigen::MatrixXd>> local;  // [phase][point]: its block on its local variables
   std::vector<std::vector<char>> finite;            // [phase][point]
-  EventEvaluation event;
+  std::vector<EventEvaluation> events;            // per event (their sizes differ)
   std::vector<Eigen::VectorXd> x_minus, x_plus;  // per event
-  Eigen::VectorXd nu;
+  std::vector<Eigen::VectorXd> nu;  // per event: its constraints' multipliers
+  Eigen::VectorXd parameters;
   Eigen::MatrixXd event_local;
+  std::vector<int> pick;  // an event's local variables among its derivative columns
 };
 
 // Multipliers to start Ipopt from (warm_start_init_point): the constraint
@@ -132,8 +137,10 @@ class Transcription {
   // p̃ = p / ParameterSpec::scale, in OcpProblem::free_parameters() order).
   int num_free_parameters() const { return static_cast<int>(free_.size()); }
   int parameter_variable(int j) const { return param_var_[j]; }
-  // All the statement's parameters (physical) at the iterate x.
+  // All the statement's parameters (physical) at the iterate x (into *p:
+  // no allocation once it has the size).
   Eigen::VectorXd parameters(const double* x) const;
+  void parameters(const double* x, Eigen::VectorXd* p) const;
   int simpson_row(int k, int j) const { return phases_[k].defect_row + 2 * j * phases_[k].n; }
   int hermite_row(int k, int j) const { return simpson_row(k, j) + phases_[k].n; }
   int path_row(int k, int i) const { return phases_[k].path_row + i * phases_[k].ng; }
@@ -245,7 +252,7 @@ class Transcription {
   std::vector<int> time_var_, event_row_, jac_event_;
   std::vector<int> free_, param_var_;  // free parameter indices, their variables
   Eigen::VectorXd param_scale_;        // ParameterSpec::scale of each free parameter
-  std::vector<std::vector<int>> hess_event_;
+  std::vector<std::vector<int>> hess_event_, event_locals_;  // per event
   // Per phase, its first point / interval among all phases' (and the total).
   std::vector<int> first_point_, first_interval_;
   int nvar_ = 0, ncon_ = 0;

@@ -18,11 +18,12 @@ TaskPool::~TaskPool() {
 }
 
 void TaskPool::drain(int worker) {
-  const Task& task = *task_;
+  void* const task = task_;
+  const Call call = call_;
   const int count = count_;
   for (int i = next_.fetch_add(1); i < count; i = next_.fetch_add(1)) {
     try {
-      task(worker, i);
+      call(task, worker, i);
     } catch (...) {
       errors_[static_cast<size_t>(i)] = std::current_exception();  // own slot only
     }
@@ -46,11 +47,12 @@ void TaskPool::work(int worker) {
   }
 }
 
-void TaskPool::run(int count, const Task& task) {
+void TaskPool::run_erased(int count, void* task, Call call) {
   errors_.assign(static_cast<size_t>(std::max(count, 0)), nullptr);
   if (count <= 0) return;
   if (workers_.empty() || count == 1) {  // no hand-off for work the caller does alone
-    task_ = &task;
+    task_ = task;
+    call_ = call;
     count_ = count;
     next_.store(0);
     drain(0);
@@ -58,7 +60,8 @@ void TaskPool::run(int count, const Task& task) {
   } else {
     {
       std::lock_guard<std::mutex> lock(mutex_);
-      task_ = &task;
+      task_ = task;
+      call_ = call;
       count_ = count;
       next_.store(0);
       busy_ = static_cast<int>(workers_.size());

@@ -16,17 +16,16 @@
 #include <atomic>
 #include <condition_variable>
 #include <exception>
-#include <functional>
+#include <memory>
 #include <mutex>
 #include <thread>
+#include <type_traits>
 #include <vector>
 
 namespace libopt {
 
 class TaskPool {
  public:
-  using Task = std::function<void(int worker, int index)>;
-
   // `threads` < 1 is taken as 1 (no worker: run executes on the caller).
   explicit TaskPool(int threads);
   ~TaskPool();
@@ -35,18 +34,28 @@ class TaskPool {
 
   int threads() const { return static_cast<int>(workers_.size()) + 1; }
 
-  // If tasks throw, the exception of the lowest index is rethrown here,
-  // after every task has finished.
-  void run(int count, const Task& task);
+  // `task` is any callable task(int worker, int index), called through a
+  // pointer (no std::function: a run allocates nothing once the pool has
+  // seen `count`). If tasks throw, the exception of the lowest index is
+  // rethrown here, after every task has finished.
+  template <class F>
+  void run(int count, F&& task) {
+    using Callable = std::remove_reference_t<F>;
+    run_erased(count, const_cast<void*>(static_cast<const void*>(std::addressof(task))),
+               [](void* f, int worker, int index) { (*static_cast<Callable*>(f))(worker, index); });
+  }
 
  private:
+  using Call = void (*)(void* task, int worker, int index);
+  void run_erased(int count, void* task, Call call);
   void work(int worker);
   void drain(int worker);
 
   std::vector<std::thread> workers_;
   std::mutex mutex_;
   std::condition_variable wake_, done_;
-  const Task* task_ = nullptr;
+  void* task_ = nullptr;
+  Call call_ = nullptr;
   int count_ = 0;
   std::atomic<int> next_{0};
   int busy_ = 0;

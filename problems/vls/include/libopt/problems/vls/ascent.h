@@ -100,7 +100,7 @@ struct AscentPhase {
       const T qs = scale * env.reference_area_m2;
       axial = axial - qs * q * CA;
       if (value_of(vr2) > kStillAirSpeed2) {
-        const T alpha = atan2(sb * w - ur * cb, cb * w + ur * sb);
+        const T alpha = atan2(T(sb * w - ur * cb), T(cb * w + ur * sb));  // not expressions (autodiff.h)
         normal = qs * q * CN * alpha;
       }
     }
@@ -143,6 +143,10 @@ struct LaunchState {
 // Burnout of a stage: the mass has reached its burnout value, the stage
 // structure is dropped; position and velocity are continuous.
 struct Burnout {
+  // x⁻, x⁺, time and parameters: 12 to 16 AD variables, above the default
+  // fixed-size class of 8 (libopt/phase.h), which would leave the slower,
+  // allocating, dynamically sized type.
+  static constexpr int kMaxAdVariables = 16;
   double burnout_mass = 0.0, dropped_mass = 0.0;
   int num_constraints() const { return 6; }
   template <class T>
@@ -158,6 +162,10 @@ struct Burnout {
 // free_staging): the stage structure is ε_j p_j, so the mass before the
 // drop is m_0 − Σ_{j<i} (1 + ε_j) p_j − p_i and the drop is ε_i p_i.
 struct StagingBurnout {
+  // x⁻, x⁺, time and parameters: 12 to 16 AD variables, above the default
+  // fixed-size class of 8 (libopt/phase.h), which would leave the slower,
+  // allocating, dynamically sized type.
+  static constexpr int kMaxAdVariables = 16;
   double liftoff_mass = 0.0;
   std::vector<double> structure_ratio;  // ε_j of the stages before the last
   int stage = 0;
@@ -174,6 +182,10 @@ struct StagingBurnout {
 
 // End of a coast: ignition of the next stage, all states continuous.
 struct Ignition {
+  // x⁻, x⁺, time and parameters: 12 to 16 AD variables, above the default
+  // fixed-size class of 8 (libopt/phase.h), which would leave the slower,
+  // allocating, dynamically sized type.
+  static constexpr int kMaxAdVariables = 16;
   int num_constraints() const { return 5; }
   template <class T>
   void constraints(const T&, const Vec<T>& xm, const Vec<T>& xp, const Vec<T>&, Vec<T>& psi) const {

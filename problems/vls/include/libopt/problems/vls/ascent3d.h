@@ -248,6 +248,7 @@ struct LaunchState3d {
 // Burnout: the mass has reached its burnout value, the stage structure is
 // dropped; position and velocity are continuous.
 struct Burnout3d {
+  static constexpr int kMaxAdVariables = 16;  // x⁻, x⁺ and time: 15 AD variables
   double burnout_mass = 0.0, dropped_mass = 0.0;
   int num_constraints() const { return 8; }
   template <class T>
@@ -260,6 +261,7 @@ struct Burnout3d {
 
 // End of a coast: ignition of the next stage, all states continuous.
 struct Ignition3d {
+  static constexpr int kMaxAdVariables = 16;  // x⁻, x⁺ and time: 15 AD variables
   int num_constraints() const { return kStates3d; }
   template <class T>
   void constraints(const T&, const Vec<T>& xm, const Vec<T>& xp, const Vec<T>&, Vec<T>& psi) const {
