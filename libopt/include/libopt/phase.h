@@ -21,7 +21,10 @@
 //   static constexpr int kMaxAdVariables = 16;  // states + controls + 1 +
 //       parameters of the largest use: compiles a fixed-size AD class of
 //       that size (fast); without it phases above 8 variables use the
-//       dynamically sized AD types (any size, slower). See with_ad_type.
+//       dynamically sized AD types (any size, slower, allocating). See
+//       with_ad_type. Event types may declare it too (event.h).
+// In problem code, call atan2 on scalars, not expressions: atan2(T(a), T(b))
+// (autodiff.h: Eigen's own overload for expressions allocates).
 
 #include <algorithm>
 #include <array>
