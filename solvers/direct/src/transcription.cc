@@ -232,7 +232,7 @@ void Transcription::for_each_item(TaskPool* pool, const std::vector<int>& first,
       f(worker, k, g - first[k]);
     }
   };
-  if (!pool || threads == 1 || chunks == 1) {
+  if (!pool || chunks == 1) {
     for (int c = 0; c < chunks; ++c) run(0, c);
   } else {
     pool->run(chunks, run);
