@@ -15,6 +15,7 @@ add_library(libopt_core
   src/multi_arc.cc
   src/indirect_guess.cc
   src/control_rate.cc
+  src/freed_memory.cc
 )
 add_library(libopt::core ALIAS libopt_core)
 set_target_properties(libopt_core PROPERTIES EXPORT_NAME core OUTPUT_NAME libopt_core)

@@ -7,7 +7,9 @@
 // run. See benchmarks/README.md.
 //
 //   libopt_bench [--quick] [--threads 1,2] [--repeat 5] [--problems a,b] [--output DIR]
-//                [--ipopt-option NAME=VALUE ...] [--direct-nodes N]
+//                [--ipopt-option NAME=VALUE ...] [--direct-nodes N] [--return-freed-memory]
+#include <stdlib.h>
+
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -20,6 +22,7 @@
 #include "cases.h"
 #include "driver/cli.h"
 #include "driver/output.h"
+#include "libopt/freed_memory.h"
 #include "report.h"
 
 namespace {
@@ -139,6 +142,7 @@ int main(int argc, char** argv) {
   std::string output = "bench-out";
   std::vector<std::string> ipopt_options;
   int direct_nodes = 0;
+  bool return_freed_memory = false;
   app.add_flag("--quick", quick, "tiny configuration (smoke test): cheap cases, no warm-up, at most 2 timed runs");
   app.add_option("--threads", threads, "thread counts for multiple shooting and the direct rows' evaluations (default 1..all cores)")
       ->delimiter(',')
@@ -150,7 +154,21 @@ int main(int argc, char** argv) {
                  "NAME=VALUE for every direct solve (repeatable; to compare settings in one run)");
   app.add_option("--direct-nodes", direct_nodes, "first mesh of every direct solve (default DirectOptions::nodes)")
       ->check(CLI::Range(2, 100000));
+  app.add_flag("--return-freed-memory", return_freed_memory,
+               "leave glibc's malloc at its defaults (freed memory returned to the system), "
+               "for this process and the SciPy child, instead of libopt::keep_freed_memory()");
   return driver::run_driver(app, argc, argv, [&]() -> int {
+    // As the drivers do (libopt/freed_memory.h). The SciPy child gets the
+    // same two settings through glibc's environment variables, so both
+    // sides of the comparison run on the same allocator settings.
+    libopt::FreedMemoryReport kept;
+    if (!return_freed_memory) {
+      kept = libopt::keep_freed_memory();
+      if (kept.applied) {
+        setenv("MALLOC_MMAP_THRESHOLD_", std::to_string(kept.mmap_threshold_bytes).c_str(), 1);
+        setenv("MALLOC_TRIM_THRESHOLD_", std::to_string(kept.trim_threshold_bytes).c_str(), 1);
+      }
+    }
     bench::set_direct_overrides(ipopt_options, direct_nodes);
     if (threads.empty()) threads = all_core_counts();
     // Ascending, so the 1-thread row a speed-up is measured against comes first.
@@ -182,6 +200,7 @@ int main(int argc, char** argv) {
     files.add_json("results.json", {{"repeat", repeat},
                                     {"warmup_runs", warmup},
                                     {"quick", quick},
+                                    {"freed_memory_kept", kept.applied},
                                     {"hardware_threads", std::thread::hardware_concurrency()},
                                     {"results", rows}});
     files.add("results.csv", csv);

@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "libopt/freed_memory.h"
 #include "libopt/problems/orbit_raising.h"
 #include "libopt/problems/vls/ascent.h"
 #include "libopt/problems/vls/ascent3d.h"
@@ -110,6 +111,8 @@ void vls3d(const std::string& configuration) {
 int main(int argc, char** argv) {
   const std::string which = argc > 1 ? argv[1] : "orbit";
   const int runs = argc > 2 ? std::atoi(argv[2]) : 10;
+  // As the drivers and libopt_bench do, unless PROFILE_RETURN_FREED_MEMORY is set.
+  if (!std::getenv("PROFILE_RETURN_FREED_MEMORY")) libopt::keep_freed_memory();
   for (int i = 0; i < runs; ++i) {
     if (which == "vls") vls_thesis();
     else if (which == "vls3d") vls3d("thesis");

@@ -9,6 +9,7 @@
 #include "driver/output.h"
 #include "driver/plot.h"
 #include "libopt/problems/orbit_raising.h"
+#include "libopt/freed_memory.h"
 #include "libopt/solve.h"
 #include "settings.h"
 
@@ -36,6 +37,7 @@ Guess initial_guess(const OcpProblem& problem, const Settings& s) {
 }  // namespace
 
 int main(int argc, char** argv) {
+  libopt::keep_freed_memory();  // each mesh and solve reuses freed pages (libopt/freed_memory.h)
   CLI::App app{"Bryson & Ho maximum-radius orbit transfer"};
   driver::CommonOptions common;
   driver::add_common_options(app, common);

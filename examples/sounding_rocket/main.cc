@@ -13,6 +13,7 @@
 #include "driver/output.h"
 #include "driver/plot.h"
 #include "libopt/problems/sounding_rocket.h"
+#include "libopt/freed_memory.h"
 #include "libopt/solve.h"
 #include "settings.h"
 
@@ -39,6 +40,7 @@ nlohmann::json check_value(const SolveResult& r, const std::string& name) {
 }  // namespace
 
 int main(int argc, char** argv) {
+  libopt::keep_freed_memory();  // each mesh and solve reuses freed pages (libopt/freed_memory.h)
   CLI::App app{"Maximum apogee of a sounding rocket (bang-singular-bang)"};
   driver::CommonOptions common;
   driver::add_common_options(app, common);

@@ -8,6 +8,7 @@
 #include "ascent3d_solver.h"
 #include "ascent_solver.h"
 #include "driver/cli.h"
+#include "libopt/freed_memory.h"
 #include "report.h"
 #include "report3d.h"
 #include "settings.h"
@@ -40,6 +41,7 @@ int run_3d(const driver::CommonOptions& common, const vls_ascent::Settings& sett
 }  // namespace
 
 int main(int argc, char** argv) {
+  libopt::keep_freed_memory();  // each mesh and solve reuses freed pages (libopt/freed_memory.h)
   CLI::App app{"Minimum-time (or maximum-mass) ascent of the VLS to a circular orbit"};
   driver::CommonOptions common;
   driver::add_common_options(app, common);

@@ -13,6 +13,7 @@
 
 #include "driver/cli.h"
 #include "driver/output.h"
+#include "libopt/freed_memory.h"
 #include "ledger.h"
 #include "schedule.h"
 #include "sweep_output.h"
@@ -103,6 +104,7 @@ bool launched_by_mpirun() {
 }  // namespace
 
 int main(int argc, char** argv) {
+  libopt::keep_freed_memory();  // each mesh and solve reuses freed pages (libopt/freed_memory.h)
   int rank = 0, size = 1;
   bool mpi = false;
 #ifdef LIBOPT_SWEEP_MPI

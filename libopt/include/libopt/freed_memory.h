@@ -1,0 +1,28 @@
+#pragma once
+// Process-wide allocator setting for programs that solve many problems.
+//
+// A solve allocates its meshes, Jacobians and factorisations afresh and
+// frees them at the end. glibc's malloc returns large freed blocks (and the
+// free top of the heap) to the operating system, so the next solve has
+// every page of them faulted in again; on a virtual machine a page fault
+// costs microseconds, and a few thousand of them per solve can double a
+// collocation solve's time (benchmarks/README.md, "Freed memory kept").
+// keep_freed_memory() tells malloc to keep freed memory for reuse: large
+// blocks come from the heap instead of their own mappings, and the heap is
+// not trimmed. The process's resident size then stays at its peak.
+//
+// It changes the whole process, so the library never calls it: an
+// application (a driver, a sweep, a benchmark) calls it once, early in
+// main(), before it starts threads. Results are unaffected; only where
+// memory comes from changes.
+namespace libopt {
+
+struct FreedMemoryReport {
+  bool applied = false;  // false: no such control (not glibc, or a sanitizer's malloc)
+  long mmap_threshold_bytes = 0;  // blocks larger than this still get their own mapping
+  long trim_threshold_bytes = 0;  // free heap top kept up to this size
+};
+
+FreedMemoryReport keep_freed_memory();
+
+}  // namespace libopt
