@@ -4,6 +4,7 @@
 // coordinates, unbounded states, the thrust angle as the control — and
 // solves it with one call and no guess (libopt::solve), checked against
 // the direct method alone.
+#include <libopt/freed_memory.h>
 #include <libopt/indirect.h>
 #include <libopt/problems/orbit_raising.h>
 #include <libopt/solve.h>
@@ -73,6 +74,7 @@ libopt::OcpProblem flat_earth_launch() {
 }  // namespace
 
 int main() {
+  libopt::keep_freed_memory();  // an application's choice, first thing in main
   libopt::IndirectMpbvp bvp(libopt::orbit_raising::make_problem());
   libopt::PhaseGuess guess;
   static_cast<libopt::StateGuess&>(guess) = libopt::orbit_raising::spiral_state_guess();
