@@ -271,6 +271,15 @@ IpoptRun run_ipopt_untimed(const Transcription& nlp, const Eigen::VectorXd& star
   // step quality is unchanged. (MUMPS's own scaling stays on: without it
   // the VLS solves take more iterations and longer factorizations.)
   opt->SetIntegerValue("min_refinement_steps", 0);
+  // When the KKT matrix has the wrong inertia, Ipopt raises the Hessian's
+  // regularisation δ_w by this factor per trial factorisation (default 8)
+  // and, once one works, lowers it by 1/3 per iteration. An 8× step can
+  // overshoot the δ_w needed by up to 8×, and the damped steps that follow
+  // cost iterations while it decays: on the five-phase 3-D ascent 38
+  // iterations became 31 with 3 (the orbit transfer 28 → 25, the other
+  // benchmark cases unchanged; 2 gave 25 there, 1.5 diverged, so 3 keeps a
+  // margin; benchmarks/README.md).
+  opt->SetNumericValue("perturb_inc_fact", 3.0);
   if (warm) {
     // From the interpolated solution of the previous mesh: its multipliers
     // instead of a least-squares estimate (a factorization saved), and a
