@@ -19,6 +19,7 @@ KEYS = ["problem", "method", "threads", "median_s", "min_s", "max_s", "iteration
         "function_evaluations", "jacobian_evaluations", "hessian_evaluations",
         "reference", "agreement", "identical_runs", "evaluation_s", "ipopt_s", "mesh_s", "other_s"]
 SPLIT = ["evaluation_s", "ipopt_s", "mesh_s"]
+TOP_KEYS = ["repeat", "warmup_runs", "quick", "freed_memory_kept", "hardware_threads", "results"]
 MAX_AGREEMENT = 1e-5
 
 
@@ -29,13 +30,21 @@ def fail(what):
 def main(directory, problems):
     try:
         with open(f"{directory}/results.json") as f:
-            rows = json.load(f)["results"]
+            top = json.load(f)
+        rows = top["results"]
         with open(f"{directory}/results.csv", newline="") as f:
             csv_rows = list(csv.DictReader(f))
     except (OSError, ValueError, KeyError) as e:
         fail(f"cannot read the results in {directory}: {e}")
     if not rows:
         fail("results.json has no rows")
+    # The run's settings: whether freed memory was kept (libopt::keep_freed_memory)
+    # decides how comparable its times are with another run's.
+    missing = [k for k in TOP_KEYS if k not in top]
+    if missing:
+        fail(f"results.json lacks the run's keys {missing}")
+    if not isinstance(top["freed_memory_kept"], bool):
+        fail("results.json: freed_memory_kept is not true or false")
     if len(csv_rows) != len(rows):
         fail(f"results.csv has {len(csv_rows)} rows, results.json {len(rows)}")
     missing = [k for k in KEYS if k not in csv_rows[0]]
