@@ -186,8 +186,8 @@ struct DeclaredAdVariables<P, std::void_t<decltype(P::kMaxAdVariables)>>
     : std::integral_constant<int, P::kMaxAdVariables> {};
 
 // Calls `f` with a value of the smallest AD type of order `order` (1 or 2)
-// that holds `nv` variables: fixed sizes 1, 2 (second order), 8, 12 (when
-// `Large` is above 12) and `Large` (when above 8), else the dynamically
+// that holds `nv` variables: fixed sizes 1, 2 (second order), 8, 10 (second
+// order) and 12 (when `Large` is above 12) and `Large` (when above 8), else the dynamically
 // sized type. `f` receives a default-constructed scalar only for its type.
 template <int Order, int Large = 8, class F>
 void with_ad_type(int nv, F&& f) {
@@ -224,9 +224,14 @@ void with_ad_type(int nv, F&& f) {
       return;
     }
     // An AD scalar's cost grows with its slots (a second-order one as their
-    // square): a class between 8 and a large declared size saves on phases
-    // of 9 to 12 variables (e.g. the 3-D ascent: 7 states, 2 controls, time).
+    // square): classes between 8 and a large declared size save on phases
+    // of 9 to 12 variables (e.g. the 3-D ascent: 7 states, 2 controls and
+    // time are 10, 66 numbers a scalar against 91 in the 12-slot class).
     if constexpr (Large > 12) {
+      if (nv <= 10) {
+        f(AdFixed2<10>());
+        return;
+      }
       if (nv <= 12) {
         f(AdFixed2<12>());
         return;
