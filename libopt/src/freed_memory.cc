@@ -16,12 +16,11 @@ FreedMemoryReport keep_freed_memory() {
   // value also switches off glibc's dynamic adjustment of both.
   constexpr long kMmapThreshold = 32L << 20;
   constexpr long kTrimThreshold = 1L << 30;
-  r.applied = mallopt(M_MMAP_THRESHOLD, static_cast<int>(kMmapThreshold)) == 1 &&
-              mallopt(M_TRIM_THRESHOLD, static_cast<int>(kTrimThreshold)) == 1;
-  if (r.applied) {
-    r.mmap_threshold_bytes = kMmapThreshold;
-    r.trim_threshold_bytes = kTrimThreshold;
-  }
+  // Each value reported only where mallopt took it, so a partial success
+  // is visible (applied needs both).
+  if (mallopt(M_MMAP_THRESHOLD, static_cast<int>(kMmapThreshold)) == 1) r.mmap_threshold_bytes = kMmapThreshold;
+  if (mallopt(M_TRIM_THRESHOLD, static_cast<int>(kTrimThreshold)) == 1) r.trim_threshold_bytes = kTrimThreshold;
+  r.applied = r.mmap_threshold_bytes > 0 && r.trim_threshold_bytes > 0;
 #endif
   return r;
 }

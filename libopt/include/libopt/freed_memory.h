@@ -19,8 +19,10 @@ namespace libopt {
 
 struct FreedMemoryReport {
   bool applied = false;  // false: no such control (not glibc, or a sanitizer's malloc)
-  long mmap_threshold_bytes = 0;  // blocks larger than this still get their own mapping
-  long trim_threshold_bytes = 0;  // free heap top kept up to this size
+  // The values set (0: that one was not): blocks larger than the first
+  // still get their own mapping; a free heap top is kept up to the second.
+  long mmap_threshold_bytes = 0;
+  long trim_threshold_bytes = 0;
 };
 
 FreedMemoryReport keep_freed_memory();

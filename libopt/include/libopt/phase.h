@@ -186,9 +186,10 @@ struct DeclaredAdVariables<P, std::void_t<decltype(P::kMaxAdVariables)>>
     : std::integral_constant<int, P::kMaxAdVariables> {};
 
 // Calls `f` with a value of the smallest AD type of order `order` (1 or 2)
-// that holds `nv` variables: fixed sizes 1, 2 (second order), 8, 10 (second
-// order) and 12 (when `Large` is above 12) and `Large` (when above 8), else the dynamically
-// sized type. `f` receives a default-constructed scalar only for its type.
+// that holds `nv` variables: fixed sizes 1 and 2 (second order), 8, 10
+// (second order) and 12 when `Large` is above 12, and `Large` when above 8;
+// else the dynamically sized type. `f` receives a default-constructed
+// scalar only for its type.
 template <int Order, int Large = 8, class F>
 void with_ad_type(int nv, F&& f) {
   static_assert(Large >= 8, "kMaxAdVariables below 8: the 8-variable class is always compiled");

@@ -277,8 +277,8 @@ IpoptRun run_ipopt_untimed(const Transcription& nlp, const Eigen::VectorXd& star
   // overshoot the δ_w needed by up to 8×, and the damped steps that follow
   // cost iterations while it decays: on the five-phase 3-D ascent 38
   // iterations became 31 with 3 (the orbit transfer 28 → 25, the other
-  // benchmark cases unchanged; 2 gave 25 there, 1.5 diverged, so 3 keeps a
-  // margin; benchmarks/README.md).
+  // benchmark cases unchanged; 2 gave 25 there, with 1.5 it did not finish
+  // within 60 s, so 3 keeps a margin; benchmarks/README.md).
   opt->SetNumericValue("perturb_inc_fact", 3.0);
   if (warm) {
     // From the interpolated solution of the previous mesh: its multipliers
