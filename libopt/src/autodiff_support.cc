@@ -61,9 +61,12 @@ void normalize_second(A2& s, int count) {
   for (Eigen::Index j = 0; j < count; ++j) fill_to(d(j).derivatives(), count);
 }
 
+// Σ 0·m_ij: exactly 0 when every entry is finite, NaN when one is not
+// (0·∞ and 0·NaN are NaN, and NaN survives the sum). One vectorised pass
+// per matrix and one test for the whole evaluation.
 template <class M>
-bool finite(const M& m) {
-  return m.size() == 0 || m.allFinite();
+double zero_sum(const M& m) {
+  return m.size() == 0 ? 0.0 : (m.array() * 0.0).sum();
 }
 
 }  // namespace
@@ -84,13 +87,15 @@ void normalize(AdDyn1& s, int count) { fill_to(s.derivatives(), count); }
 void normalize(AdDyn2& s, int count) { normalize_second(s, count); }
 
 bool all_finite(const PhaseEvaluation& e) {
-  return finite(e.f) && finite(e.df) && std::isfinite(e.L) && finite(e.dL) && finite(e.g) &&
-         finite(e.dg) && finite(e.hessian);
+  return zero_sum(e.f) + zero_sum(e.df) + 0.0 * e.L + zero_sum(e.dL) + zero_sum(e.g) +
+             zero_sum(e.dg) + zero_sum(e.hessian) ==
+         0.0;
 }
 
 bool all_finite(const EventEvaluation& e) {
-  return finite(e.psi) && finite(e.dpsi) && std::isfinite(e.phi) && finite(e.dphi) &&
-         finite(e.hessian);
+  return zero_sum(e.psi) + zero_sum(e.dpsi) + 0.0 * e.phi + zero_sum(e.dphi) +
+             zero_sum(e.hessian) ==
+         0.0;
 }
 
 }  // namespace libopt::internal

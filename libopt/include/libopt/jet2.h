@@ -39,9 +39,17 @@ class Jet2 {
   }
   // Variable `index` (0 ≤ index < N) at `value`; index < 0: a constant.
   static Jet2 variable(double value, int index) {
-    Jet2 r(value);
-    if (index >= 0 && index < N) r.g_[index] = 1.0;
+    Jet2 r(NoInit{});
+    r.set_variable(value, index);
     return r;
+  }
+  // Makes this scalar variable `index` at `value` in place (no temporary
+  // of 1 + N + N(N + 1)/2 numbers to copy, as seeding does per point).
+  void set_variable(double value, int index) {
+    v_ = value;
+    for (double& x : g_) x = 0.0;
+    for (double& x : h_) x = 0.0;
+    if (index >= 0 && index < N) g_[index] = 1.0;
   }
 
   double value() const { return v_; }

@@ -146,7 +146,7 @@ void seed(AdFixed1<N>& s, double v, int index, int) {
 }
 template <int N>
 void seed(AdFixed2<N>& s, double v, int index, int) {
-  s = AdFixed2<N>::variable(v, index);
+  s.set_variable(v, index);
 }
 template <int N>
 double ad_value(const AdFixed1<N>& s) { return s.value(); }

@@ -741,23 +741,28 @@ bool Transcription::point_hessian(int k, int i, const double* x, double obj_fact
   Psi.topLeftCorner(nw, nw) = ev.hessian.topLeftCorner(nw, nw);
   Psi.block(nw, 0, 1, nw) = sc->s.head(nw);
   Psi.block(0, nw, nw, 1) = sc->s.head(nw).transpose();
-  Eigen::MatrixXd& E = sc->E;
-  E.setZero(nw + 1, nz + nt + nq);
-  E.topLeftCorner(nz, nz).setIdentity();
-  int c = nz;
-  if (ph.t0 >= 0) {
-    E(nz, c) = 1.0 - tau;
-    E(nw, c) = -1.0;
-    ++c;
+  // The map E (local variable c ← rows of Ψ) has at most two entries per
+  // column: z_c ← z_c; t̃_a ← (1 − τ) t − h; t̃_b ← τ t + h; p̃_q ← its p.
+  // local = Eᵀ Ψ E as sums over those entries: the same sums a dense
+  // product forms (its other terms are exact zeros), without its cost.
+  std::vector<MapColumn>& E = sc->map;
+  E.clear();
+  for (int a = 0; a < nz; ++a) E.push_back({a, 1.0, -1, 0.0});
+  if (ph.t0 >= 0) E.push_back({nz, 1.0 - tau, nw, -1.0});
+  if (ph.t1 >= 0) E.push_back({nz, tau, nw, 1.0});
+  for (int q = 0; q < nq; ++q) E.push_back({nz + 1 + free_[q], 1.0, -1, 0.0});
+  const int nl = static_cast<int>(E.size());
+  Eigen::MatrixXd& PsiE = sc->PsiE;
+  PsiE.resize(nw + 1, nl);
+  for (int c = 0; c < nl; ++c) {
+    PsiE.col(c) = Psi.col(E[c].row) * E[c].weight;
+    if (E[c].row2 >= 0) PsiE.col(c) += Psi.col(E[c].row2) * E[c].weight2;
   }
-  if (ph.t1 >= 0) {
-    E(nz, c) = tau;
-    E(nw, c) = 1.0;
-    ++c;
+  local->resize(nl, nl);
+  for (int c = 0; c < nl; ++c) {
+    local->row(c) = E[c].weight * PsiE.row(E[c].row);
+    if (E[c].row2 >= 0) local->row(c) += E[c].weight2 * PsiE.row(E[c].row2);
   }
-  for (int q = 0; q < nq; ++q) E(nz + 1 + free_[q], c++) = 1.0;
-  sc->PsiE.noalias() = Psi * E;
-  local->noalias() = E.transpose() * sc->PsiE;
   return true;
 }
 

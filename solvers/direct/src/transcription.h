@@ -74,12 +74,22 @@ struct Workspace {
 };
 
 // One worker's memory for a point's Lagrangian Hessian.
+// One column of a point's map from its local variables to the rows of Ψ
+// (point_hessian): weight · row (+ weight2 · row2 when row2 ≥ 0).
+struct MapColumn {
+  int row;
+  double weight;
+  int row2;
+  double weight2;
+};
+
 struct PointHessianScratch {
   PhaseEvaluation point;
   PhaseWeights weights;
   Eigen::VectorXd beta;
   Eigen::RowVectorXd s;
-  Eigen::MatrixXd Psi, E, PsiE;
+  Eigen::MatrixXd Psi, PsiE;
+  std::vector<MapColumn> map;
 };
 
 // Memory of the Hessian evaluation, kept across calls so that the
