@@ -15,6 +15,7 @@
 #include <catch2/catch.hpp>
 #include <unsupported/Eigen/AutoDiff>
 
+#include "libopt/autodiff.h"
 #include "libopt/jet2.h"
 
 using namespace libopt;
@@ -170,4 +171,47 @@ TEST_CASE("Eigen matrices of Jet2: norms, dot products and products with doubles
   CHECK(w.dot(v).hessian(2, 2) == Approx(4.0));
   const Eigen::Matrix<J, 3, 1> s = v * 0.5;
   CHECK(s(2).gradient(2) == Approx(0.5));
+}
+
+// univariate(a, f): f run in a one-variable Jet2 and composed with a once
+// must give what f gives run in a's own type, for an inner expression of
+// several variables (the value exactly; derivatives to rounding).
+TEST_CASE("univariate composes a function of one argument in every scalar type", "[jet2]") {
+  const auto f = [](const auto& s) {
+    using std::exp;
+    using std::sin;
+    return exp(-0.3 * s) * sin(s) + s * s * s / (1.0 + s * s);
+  };
+  const auto inner = [](const auto& x, const auto& y, const auto& z) { return x * y + z / (2.0 + x); };
+  const double x0 = 0.7, x1 = -0.4, x2 = 1.3;
+  // Jet2: against f evaluated in Jet2<3> itself.
+  const J a = inner(J::variable(x0, 0), J::variable(x1, 1), J::variable(x2, 2));
+  const J direct = f(a), composed = univariate(a, f);
+  CHECK(composed.value() == direct.value());
+  for (int i = 0; i < kN; ++i) {
+    CHECK(composed.gradient(i) == Approx(direct.gradient(i)).epsilon(1e-14).margin(1e-15));
+    for (int j = 0; j < kN; ++j)
+      CHECK(composed.hessian(i, j) == Approx(direct.hessian(i, j)).epsilon(1e-13).margin(1e-14));
+  }
+  // First-order AD, fixed and dynamic size.
+  const A1 b = inner(first_order_variable(x0, 0), first_order_variable(x1, 1), first_order_variable(x2, 2));
+  const A1 b_direct = f(b), b_composed = univariate(b, f);
+  CHECK(b_composed.value() == b_direct.value());
+  for (int i = 0; i < kN; ++i) CHECK(b_composed.derivatives()(i) == Approx(b_direct.derivatives()(i)).epsilon(1e-14));
+  const AdDyn1 d(b.value(), Eigen::VectorXd(b.derivatives()));
+  const AdDyn1 d_composed = univariate(d, f);
+  REQUIRE(d_composed.derivatives().size() == kN);
+  for (int i = 0; i < kN; ++i) CHECK(d_composed.derivatives()(i) == b_composed.derivatives()(i));
+  // double: f itself.
+  CHECK(univariate(0.9, f) == f(0.9));
+  // Two results at once.
+  J r1, r2;
+  univariate(a, [&](const auto& s, auto& u, auto& v) { u = f(s); v = s * s; }, r1, r2);
+  CHECK(r1.value() == composed.value());
+  CHECK(r1.hessian(0, 2) == composed.hessian(0, 2));
+  CHECK(r2.hessian(1, 1) == Approx((a * a).hessian(1, 1)).epsilon(1e-14));
+  double q1 = 0.0, q2 = 0.0;
+  univariate(0.9, [&](const auto& s, auto& u, auto& v) { u = f(s); v = s * s; }, q1, q2);
+  CHECK(q1 == f(0.9));
+  CHECK(q2 == 0.81);
 }

@@ -72,6 +72,57 @@ double value_of(const Eigen::AutoDiffScalar<D>& x) { return value_of(x.value());
 template <int N>
 double value_of(const Jet2<N>& x) { return x.value(); }
 
+namespace internal {
+// Jet2 of more than one variable (for one, univariate gains nothing).
+template <class T>
+struct IsMultiJet2 : std::false_type {};
+template <int N>
+struct IsMultiJet2<Jet2<N>> : std::bool_constant<(N > 1)> {};
+template <class T, class = void>
+struct IsFirstOrderAd : std::false_type {};
+template <class D>
+struct IsFirstOrderAd<Eigen::AutoDiffScalar<D>,
+                      std::enable_if_t<std::is_same_v<typename D::Scalar, double>>>
+    : std::true_type {};
+}  // namespace internal
+
+// f(a) for a function f of one scalar argument (an atmosphere model of
+// altitude, a fit or table of Mach number), for any scalar type of a.
+// In AD types f runs in a one-variable Jet2 (3 numbers: value, f', f'')
+// and the result is composed with a's derivatives once (the chain rule),
+// instead of carrying each of f's intermediates in all of a's slots:
+// an expression of 30 operations in a 10-variable Jet2 costs 30 times 66
+// numbers this way only once. The derivatives are the same up to
+// rounding. `f` must accept any scalar type (a generic lambda or a
+// template); with double, and with second-order types other than Jet2,
+// it is called on a itself.
+template <class T, class F>
+T univariate(const T& a, F&& f) {
+  if constexpr (internal::IsMultiJet2<T>::value) {
+    const Jet2<1> r = f(Jet2<1>::variable(a.value(), 0));
+    return T::chain(a, r.value(), r.gradient(0), r.hessian(0, 0));
+  } else if constexpr (internal::IsFirstOrderAd<T>::value) {
+    const Jet2<1> r = f(Jet2<1>::variable(a.value(), 0));
+    return T(r.value(), r.gradient(0) * a.derivatives());
+  } else {
+    return f(a);
+  }
+}
+
+// The same for a function of one argument with two results, called as
+// f(a, r1, r2) (e.g. two aerodynamic coefficients of one Mach number).
+template <class T, class F>
+void univariate(const T& a, F&& f, T& r1, T& r2) {
+  if constexpr (internal::IsMultiJet2<T>::value || internal::IsFirstOrderAd<T>::value) {
+    Jet2<1> s1, s2;
+    f(Jet2<1>::variable(value_of(a), 0), s1, s2);
+    r1 = univariate(a, [&](const auto&) { return s1; });
+    r2 = univariate(a, [&](const auto&) { return s2; });
+  } else {
+    f(a, r1, r2);
+  }
+}
+
 }  // namespace libopt
 
 namespace Eigen {

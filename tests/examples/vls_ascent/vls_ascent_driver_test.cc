@@ -71,20 +71,22 @@ TEST_CASE("vls_ascent: the nominal vehicle exits 3 with the evidence in the summ
 }
 
 // The cap is checked before the capped solve: the minimum-violation solve
-// alone, 4.7 s (Release, measured 2026-12-24).
+// alone, 3.7 s (Release, measured 2026-12-25).
 TEST_CASE("vls_ascent: a 1 Pa dynamic-pressure cap exits 3 with the smallest achievable peak") {
   const nlohmann::json s = capped_run("q1", 1.0, 3);
   CHECK(s.at("status") == "infeasible");
   const auto& f = s.at("infeasible");
   CHECK(f.at("status") == "converged");
-  // Measured 23107.7 Pa (21-node minimum-violation solve from the cold
+  // Measured 23060.6 Pa (21-node minimum-violation solve from the cold
   // start, its controls fitted to the guessed states). A local minimum
-  // whose basin turns on rounding and on Ipopt's path: 23227.4 Pa with
+  // whose basin turns on rounding and on Ipopt's path: 23107.7 Pa before
+  // the atmosphere and aerodynamic fits went through libopt::univariate
+  // (the same derivatives, rounded differently), 23227.4 Pa with
   // Ipopt's default perturb_inc_fact 8 (ipopt_adapter.cc), 23119.9 Pa
   // with the nested AutoDiffScalar's second derivatives (both agree with
   // finite differences to 2.4e-10 on the VLS phases), 23231 Pa with the
   // controls at the middle of their bounds.
-  CHECK(f.at("min_peak_dynamic_pressure_pa").get<double>() == Approx(23107.7).epsilon(1e-4));
+  CHECK(f.at("min_peak_dynamic_pressure_pa").get<double>() == Approx(23060.6).epsilon(1e-4));
 }
 
 // About 40 s in Release, 2 min 10 s under ASan; it runs in CI because

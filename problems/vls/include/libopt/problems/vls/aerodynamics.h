@@ -57,13 +57,8 @@ const std::array<double, kTablePoints>& slopes_CA2();
 const std::array<double, kTablePoints>& slopes_CN1();
 const std::array<double, kTablePoints>& slopes_CN2();
 
-}  // namespace internal
-
-// Axial (C_A) and normal-force-slope (C_N, per radian) coefficients of
-// stage `stage` (1 or 2) at Mach M.
 template <class T>
-void aero_coefficients(int stage, AeroModel model, const T& M, T& CA, T& CN) {
-  using internal::fermi;
+void aero_coefficients_of(int stage, AeroModel model, const T& M, T& CA, T& CN) {
   if (model == AeroModel::kPchipTables) {
     if (stage == 1) {
       CA = internal::pchip<T>(kTableCA1, internal::slopes_CA1(), M);
@@ -91,6 +86,18 @@ void aero_coefficients(int stage, AeroModel model, const T& M, T& CA, T& CN) {
           0.195489 * M3) * fermi<T>(3.77482 * M - 2.59018) +
          1.13384 * fermi<T>(30.9662 - 30.4709 * M);
   }
+}
+
+}  // namespace internal
+
+// Axial (C_A) and normal-force-slope (C_N, per radian) coefficients of
+// stage `stage` (1 or 2) at Mach M. Functions of M alone: in AD types each
+// is evaluated through libopt::univariate.
+template <class T>
+void aero_coefficients(int stage, AeroModel model, const T& M, T& CA, T& CN) {
+  univariate(
+      M, [&](const auto& m, auto& ca, auto& cn) { internal::aero_coefficients_of(stage, model, m, ca, cn); },
+      CA, CN);
 }
 
 struct FitDeviation {
