@@ -1,5 +1,6 @@
 #include "libopt/problems/vls/ascent.h"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <stdexcept>
@@ -86,9 +87,16 @@ OcpProblem make_problem(const Configuration& c, const AscentOptions& options) {
       po.control_names = {"beta"};
       po.angle_controls = {true};
     }
-    if (k > 0 && options.minimum_altitude_m > -std::numeric_limits<double>::infinity()) {
+    // A coast stays above the surface: without the bound the direct path
+    // can end in a worse local optimum whose long ballistic arc passes
+    // through the Earth (vls-4stage from its cold start: a 2344 s coast
+    // down to r = 1806 km, m_f = 471.2 kg against 485.15 kg). Inactive at
+    // the optimum; the indirect path leaves it to verification.
+    const double minimum_altitude =
+        si < 0 ? std::max(options.minimum_altitude_m, 0.0) : options.minimum_altitude_m;
+    if (k > 0 && minimum_altitude > -std::numeric_limits<double>::infinity()) {
       if (po.state_lower.size() == 0) po.state_lower = Eigen::VectorXd::Constant(5, -std::numeric_limits<double>::infinity());
-      po.state_lower(0) = c.environment.earth_radius_m + options.minimum_altitude_m;
+      po.state_lower(0) = c.environment.earth_radius_m + minimum_altitude;
     }
     ocp.add_phase(make_phase(phase), po);
   }

@@ -1,5 +1,6 @@
 // The VLS ascent solved with no person in the loop, verified, and checked
 // against the thesis and between the two indirect back-ends.
+#include <algorithm>
 #include <cmath>
 
 #include <catch2/catch.hpp>
@@ -82,6 +83,27 @@ TEST_CASE("vls-4stage with its coast: maximum final mass, verified") {
   CHECK(coast == Approx(427.6631).epsilon(1e-5));
   CHECK(final_mass(r) == Approx(485.074895).epsilon(1e-7));
   CHECK(final_time(r) == Approx(677.65543).epsilon(1e-7));
+}
+
+// The direct path from the same cold start. Without the coast's bound
+// r ≥ R_E (vls::make_problem) it ended in a worse local optimum whose coast
+// of 2344 s fell to r = 1806 km, through the Earth (m_f = 471.2 kg), and
+// passed re-simulation. Measured: 485.075066 kg, coast 427.66314 s, 240
+// Ipopt iterations, about 20 s (Release).
+TEST_CASE("vls-4stage by the direct path: above the surface, the collocation optimum", "[slow]") {
+  AscentOptions o;
+  o.method = "direct";
+  const AscentResult r = vls_ascent::solve_ascent(vls::named_configuration("vls-4stage"), o);
+  INFO(r.message);
+  REQUIRE(r.status == Status::kConverged);
+  const vls::Configuration c = vls::named_configuration("vls-4stage");
+  double lowest = INFINITY;
+  for (const auto& p : r.trajectory.phases) lowest = std::min(lowest, p.x.row(0).minCoeff());
+  CHECK(lowest >= c.environment.earth_radius_m - 1e-6);
+  // Within 2e-4 kg and 1 ms of the collocation optimum above: the
+  // direct mesh's discretisation error.
+  CHECK(final_mass(r) == Approx(485.074895).margin(2e-4));
+  CHECK(r.trajectory.event_times(4) - r.trajectory.event_times(3) == Approx(427.6631).margin(1e-3));
 }
 
 TEST_CASE("nominal-3stage and vls-4stage without coast are diagnosed unreachable with evidence") {
