@@ -6,6 +6,7 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <sstream>
 #include <string>
 #include <vector>
 
@@ -24,9 +25,28 @@ namespace {
 
 // PROFILE_THREADS=N: DirectOptions::threads. PROFILE_PRINT_LEVEL=N:
 // Ipopt's iteration log at print_level N (e.g. 5: one line per iteration
-// with the inertia corrections), on stdout.
+// with the inertia corrections), on stdout. PROFILE_IPOPT="name=value
+// name=value": Ipopt options (an integer, else a number, else a string).
 void profile_options(DirectOptions* o) {
   if (std::getenv("PROFILE_THREADS")) o->threads = std::atoi(std::getenv("PROFILE_THREADS"));
+  if (const char* list = std::getenv("PROFILE_IPOPT")) {
+    std::istringstream in(list);
+    std::string entry;
+    while (in >> entry) {
+      const size_t eq = entry.find('=');
+      if (eq == std::string::npos) continue;
+      const std::string name = entry.substr(0, eq), value = entry.substr(eq + 1);
+      char* end = nullptr;
+      const long i = std::strtol(value.c_str(), &end, 10);
+      if (*end == '\0') {
+        o->ipopt_integer_options[name] = static_cast<int>(i);
+        continue;
+      }
+      const double x = std::strtod(value.c_str(), &end);
+      if (*end == '\0') o->ipopt_numeric_options[name] = x;
+      else o->ipopt_string_options[name] = value;
+    }
+  }
   if (!std::getenv("PROFILE_PRINT_LEVEL")) return;
   o->print_level = std::atoi(std::getenv("PROFILE_PRINT_LEVEL"));
   o->log = [](LogLevel, const std::string& line) { std::printf("  %s\n", line.c_str()); };
@@ -71,10 +91,12 @@ std::string direct_split(const SolveResult& r) {
   return buf;
 }
 
-// The VLS thesis ascent by the direct path from its cold-start guess, as
-// the vls_ascent driver's --method direct runs it (verification included).
+// The VLS thesis ascent (PROFILE_CONFIG=name: another named configuration)
+// by the direct path from its cold-start guess, as the vls_ascent driver's
+// --method direct runs it (verification included).
 void vls_thesis() {
-  const vls::Configuration c = vls::named_configuration("thesis");
+  const char* name = std::getenv("PROFILE_CONFIG");
+  const vls::Configuration c = vls::named_configuration(name ? name : "thesis");
   const OcpProblem problem = vls::make_problem(c);
   const Guess guess = vls::cold_start_guess(c, problem);
   SolveOptions o;
