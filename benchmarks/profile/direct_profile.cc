@@ -76,6 +76,14 @@ void orbit() {
               r.summary.evaluation_time_s, r.summary.ipopt_time_s, r.summary.mesh_time_s);
 }
 
+// State `i` at the end of a solve's trajectory; NaN when it has none (a
+// failed solve, e.g. with PROFILE_IPOPT="max_iter=1").
+double final_state(const SolveResult& r, int i) {
+  if (r.trajectory.phases.empty() || r.trajectory.phases.back().x.cols() == 0) return std::nan("");
+  const auto& x = r.trajectory.phases.back().x;
+  return x(i, x.cols() - 1);
+}
+
 // The direct steps' time split of a libopt::solve run, as text.
 std::string direct_split(const SolveResult& r) {
   double e = 0.0, i = 0.0, m = 0.0, d = 0.0;
@@ -103,9 +111,8 @@ void vls_thesis() {
   o.method = SolveMethod::kDirect;
   profile_options(&o.direct);
   const SolveResult r = solve(problem, o, &guess);
-  const auto& p = r.trajectory.phases.back();
   std::printf("vls: %s m_f = %.7f, %d iterations, %.4f s (%s)\n", to_string(r.status).c_str(),
-              p.x(4, p.x.cols() - 1), r.iterations(), r.wall_time_s, direct_split(r).c_str());
+              final_state(r, 4), r.iterations(), r.wall_time_s, direct_split(r).c_str());
 }
 
 // A 3-D ascent due east by the direct path from initial_guess_3d: the
@@ -122,9 +129,8 @@ void vls3d(const std::string& configuration) {
   o.guess_points = 11;
   profile_options(&o.direct);
   const SolveResult r = solve(problem, o, &guess);
-  const auto& p = r.trajectory.phases.back();
   std::printf("vls3d %s: %s m_f = %.7f, %d iterations, %.4f s (%s)\n", configuration.c_str(),
-              to_string(r.status).c_str(), p.x(6, p.x.cols() - 1), r.iterations(), r.wall_time_s,
+              to_string(r.status).c_str(), final_state(r, 6), r.iterations(), r.wall_time_s,
               direct_split(r).c_str());
 }
 

@@ -86,16 +86,18 @@ void ad_hessian(const AdDyn2& s, int count, Eigen::MatrixXd& h) { hessian_second
 void normalize(AdDyn1& s, int count) { fill_to(s.derivatives(), count); }
 void normalize(AdDyn2& s, int count) { normalize_second(s, count); }
 
-bool all_finite(const PhaseEvaluation& e) {
-  return zero_sum(e.f) + zero_sum(e.df) + 0.0 * e.L + zero_sum(e.dL) + zero_sum(e.g) +
-             zero_sum(e.dg) + zero_sum(e.hessian) ==
-         0.0;
+bool all_finite(const PhaseEvaluation& e, DerivativeOrder order) {
+  double z = zero_sum(e.f) + 0.0 * e.L + zero_sum(e.g);
+  if (order != DerivativeOrder::kValue) z += zero_sum(e.df) + zero_sum(e.dL) + zero_sum(e.dg);
+  if (order == DerivativeOrder::kSecond) z += zero_sum(e.hessian);
+  return z == 0.0;
 }
 
-bool all_finite(const EventEvaluation& e) {
-  return zero_sum(e.psi) + zero_sum(e.dpsi) + 0.0 * e.phi + zero_sum(e.dphi) +
-             zero_sum(e.hessian) ==
-         0.0;
+bool all_finite(const EventEvaluation& e, DerivativeOrder order) {
+  double z = zero_sum(e.psi) + 0.0 * e.phi;
+  if (order != DerivativeOrder::kValue) z += zero_sum(e.dpsi) + zero_sum(e.dphi);
+  if (order == DerivativeOrder::kSecond) z += zero_sum(e.hessian);
+  return z == 0.0;
 }
 
 }  // namespace libopt::internal

@@ -171,3 +171,40 @@ TEST_CASE("event derivatives agree on every AD path") {
     CHECK(c.max_error < 1e-6);
   }
 }
+
+namespace {
+
+// ẋ = √x: finite at x = 0, its derivatives 1/(2√x) and −1/(4x^{3/2}) are not.
+struct SquareRootGrowth {
+  int num_states() const { return 1; }
+  int num_controls() const { return 1; }
+  template <class T>
+  void dynamics(const T&, const Vec<T>& x, const Vec<T>& u, const Vec<T>&, Vec<T>& dx) const {
+    using std::sqrt;
+    dx(0) = sqrt(x(0)) + u(0);
+  }
+};
+
+}  // namespace
+
+// PhaseEvaluation::finite must see a non-finite entry wherever it is: in a
+// derivative only (at x = 0), in the value (x < 0: NaN), and nowhere at x > 0.
+// One object serves every call, as solvers reuse theirs: a first-order
+// evaluation at x = 4 after a second-order one at x = −1 must not count the
+// Hessian left from it (it did until 2026-12-25).
+TEST_CASE("an evaluation is flagged non-finite where any value or derivative is") {
+  const auto phase = make_phase(SquareRootGrowth{});
+  Eigen::VectorXd x(1), u = Eigen::VectorXd::Constant(1, 0.5), none(0);
+  PhaseWeights w;
+  w.dynamics = Eigen::VectorXd::Ones(1);
+  PhaseEvaluation e;
+  for (const double x0 : {0.0, -1.0, 4.0}) {
+    CAPTURE(x0);
+    x(0) = x0;
+    for (const DerivativeOrder order : {DerivativeOrder::kValue, DerivativeOrder::kFirst, DerivativeOrder::kSecond}) {
+      phase->evaluate(0.0, x, u, none, order, PhaseVariables::kAll, &w, &e);
+      const bool expected = x0 > 0.0 || (x0 == 0.0 && order == DerivativeOrder::kValue);
+      CHECK(e.finite == expected);
+    }
+  }
+}

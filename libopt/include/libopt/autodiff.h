@@ -7,9 +7,11 @@
 // Problem functions are written once as templates over the scalar type T and
 // are evaluated with T = double and with first- and second-order AD types.
 // The adapters (phase.h, event.h) pick the AD type by the number of
-// differentiated variables: fixed-size derivative vectors of 1, 2, 8, 16 or
-// 24 slots (no allocation, small objects), and above 24 dynamically sized
-// ones (no limit on the size of a phase; slower, every operation allocates).
+// differentiated variables: fixed sizes of 1, 2 and 8 slots, and 10, 12 and
+// N for a type declaring kMaxAdVariables = N (with_ad_type, phase.h; no
+// allocation), and above the largest dynamically sized ones (no limit on
+// the size of a phase; slower, every operation allocates). univariate()
+// below evaluates a function of one scalar in one slot.
 
 #include <type_traits>
 

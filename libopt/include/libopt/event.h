@@ -62,7 +62,7 @@ struct HasEventCost<E, std::void_t<decltype(std::declval<const E&>().cost(
                            std::declval<const Vec<double>&>(),
                            std::declval<const Vec<double>&>()))>> : std::true_type {};
 
-bool all_finite(const EventEvaluation& e);
+bool all_finite(const EventEvaluation& e, DerivativeOrder order);  // as for phases (phase.h)
 
 }  // namespace internal
 
@@ -106,7 +106,7 @@ class EventAdapter final : public EventModel {
         });
         break;
     }
-    out->finite = internal::all_finite(*out);
+    out->finite = internal::all_finite(*out, order);
   }
 
  private:

@@ -129,7 +129,10 @@ double ad_value(const AdDyn2& s);
 void ad_gradient(const AdDyn1& s, int count, double* row);
 void ad_gradient(const AdDyn2& s, int count, double* row);
 void ad_hessian(const AdDyn2& s, int count, Eigen::MatrixXd& h);
-bool all_finite(const PhaseEvaluation& e);
+// Whether every output an evaluation of `order` wrote is finite (the
+// others may be left from an earlier evaluation into the same object and
+// do not count).
+bool all_finite(const PhaseEvaluation& e, DerivativeOrder order);
 // Gives every derivative vector of `s` (at both levels) the full size
 // `count`, filling with zeros. Results the user built from constants carry
 // empty derivative vectors, and Eigen's AutoDiffScalar mis-sizes sums such
@@ -333,7 +336,7 @@ class PhaseAdapter final : public PhaseModel {
         });
         break;
     }
-    out->finite = internal::all_finite(*out);
+    out->finite = internal::all_finite(*out, order);
   }
 
   const UserPhase& user_phase() const { return phase_; }
