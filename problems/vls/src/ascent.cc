@@ -90,7 +90,7 @@ OcpProblem make_problem(const Configuration& c, const AscentOptions& options) {
     // A coast stays above the surface: without the bound the direct path
     // can end in a worse local optimum whose long ballistic arc passes
     // through the Earth (vls-4stage from its cold start: a 2344 s coast
-    // down to r = 1806 km, m_f = 471.2 kg against 485.15 kg). Inactive at
+    // down to r = 1806 km, m_f = 471.2 kg against 485.07 kg). Inactive at
     // the optimum; the indirect path leaves it to verification.
     const double minimum_altitude =
         si < 0 ? std::max(options.minimum_altitude_m, 0.0) : options.minimum_altitude_m;

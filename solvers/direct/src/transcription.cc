@@ -741,8 +741,9 @@ bool Transcription::point_hessian(int k, int i, const double* x, double obj_fact
   Psi.topLeftCorner(nw, nw) = ev.hessian.topLeftCorner(nw, nw);
   Psi.block(nw, 0, 1, nw) = sc->s.head(nw);
   Psi.block(0, nw, nw, 1) = sc->s.head(nw).transpose();
-  // The map E (local variable c ← rows of Ψ) has at most two entries per
-  // column: z_c ← z_c; t̃_a ← (1 − τ) t − h; t̃_b ← τ t + h; p̃_q ← its p.
+  // The map E (column c: local variable c in terms of Ψ's rows) has at
+  // most two entries per column: z_c: row z_c; t̃_a: (1 − τ) on row t and
+  // −1 on row h; t̃_b: τ on row t and 1 on row h; p̃_q: row p_q.
   // local = Eᵀ Ψ E as sums over those entries: the same sums a dense
   // product forms (its other terms are exact zeros), without its cost.
   std::vector<MapColumn>& E = sc->map;

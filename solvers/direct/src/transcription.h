@@ -73,7 +73,6 @@ struct Workspace {
   std::string non_finite;
 };
 
-// One worker's memory for a point's Lagrangian Hessian.
 // One column of a point's map from its local variables to the rows of Ψ
 // (point_hessian): weight · row (+ weight2 · row2 when row2 ≥ 0).
 struct MapColumn {
@@ -83,6 +82,7 @@ struct MapColumn {
   double weight2;
 };
 
+// One worker's memory for a point's Lagrangian Hessian.
 struct PointHessianScratch {
   PhaseEvaluation point;
   PhaseWeights weights;
