@@ -177,12 +177,15 @@ TEST_CASE("Eigen matrices of Jet2: norms, dot products and products with doubles
 // must give what f gives run in a's own type, for an inner expression of
 // several variables (the value exactly; derivatives to rounding).
 TEST_CASE("univariate composes a function of one argument in every scalar type", "[jet2]") {
-  const auto f = [](const auto& s) {
+  // Each returns its argument's type (see the top of this file).
+  const auto f = [](const auto& s) -> std::decay_t<decltype(s)> {
     using std::exp;
     using std::sin;
     return exp(-0.3 * s) * sin(s) + s * s * s / (1.0 + s * s);
   };
-  const auto inner = [](const auto& x, const auto& y, const auto& z) { return x * y + z / (2.0 + x); };
+  const auto inner = [](const auto& x, const auto& y, const auto& z) -> std::decay_t<decltype(x)> {
+    return x * y + z / (2.0 + x);
+  };
   const double x0 = 0.7, x1 = -0.4, x2 = 1.3;
   // Jet2: against f evaluated in Jet2<3> itself.
   const J a = inner(J::variable(x0, 0), J::variable(x1, 1), J::variable(x2, 2));
