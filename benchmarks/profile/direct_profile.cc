@@ -34,7 +34,7 @@ void profile_options(DirectOptions* o) {
     std::string entry;
     while (in >> entry) {
       const size_t eq = entry.find('=');
-      if (eq == std::string::npos) continue;
+      if (eq == std::string::npos || eq + 1 == entry.size()) continue;  // no value: ignored
       const std::string name = entry.substr(0, eq), value = entry.substr(eq + 1);
       char* end = nullptr;
       const long i = std::strtol(value.c_str(), &end, 10);

@@ -92,9 +92,9 @@ struct IsFirstOrderAd<Eigen::AutoDiffScalar<D>,
 // altitude, a fit or table of Mach number), for any scalar type of a.
 // In AD types f runs in a one-variable Jet2 (3 numbers: value, f', f'')
 // and the result is composed with a's derivatives once (the chain rule),
-// instead of carrying each of f's intermediates in all of a's slots:
-// an expression of 30 operations in a 10-variable Jet2 costs 30 times 66
-// numbers this way only once. The derivatives are the same up to
+// instead of carrying each of f's intermediates in all of a's slots (in
+// a 10-variable Jet2, 66 numbers an operation: f's 30 operations cost 30
+// such operations directly, one chain rule this way). The derivatives are the same up to
 // rounding. `f` must accept any scalar type (a generic lambda or a
 // template); with double, and with second-order types other than Jet2,
 // it is called on a itself.
