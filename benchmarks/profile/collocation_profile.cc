@@ -5,6 +5,7 @@
 // spiral states and constant costates); vls: vls_thesis/collocation
 // (libopt::solve, defect 1e-6, from vls::cold_start_guess, verification
 // included). Prints per run the answer, the counts and the wall time.
+#include <chrono>
 #include <cstdio>
 #include <cstdlib>
 #include <string>
@@ -37,8 +38,12 @@ void orbit() {
   CollocationOptions o;
   o.residual_tolerance = 1e-8;
   o.scheme = scheme();
-  if (std::getenv("PROFILE_VERBOSE"))
-    o.newton.log = [](LogLevel, const std::string& line) { std::printf("  %s\n", line.c_str()); };
+  const auto start = std::chrono::steady_clock::now();
+  if (std::getenv("PROFILE_VERBOSE"))  // each line with the time since the solve began
+    o.newton.log = [start](LogLevel, const std::string& line) {
+      const std::chrono::duration<double> t = std::chrono::steady_clock::now() - start;
+      std::printf("  %8.5f s  %s\n", t.count(), line.c_str());
+    };
   const CollocationResult r = solve_collocation(bvp, bvp.make_guess({g}), o);
   const OcpTrajectory tr = bvp.trajectory(r.solution);
   const auto& x = tr.phases.back().x;

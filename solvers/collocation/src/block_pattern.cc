@@ -1,6 +1,7 @@
 #include "block_pattern.h"
 
 #include <algorithm>
+#include <utility>
 
 namespace libopt::collocation {
 
@@ -10,27 +11,31 @@ int BlockPattern::add(int row, int col, int rows, int cols) {
 }
 
 void BlockPattern::finalize() {
-  // Rows per column by counting: every block's rows over its columns, then
-  // each column sorted and merged where blocks overlap.
-  std::vector<int> outer(size_ + 1, 0);
+  // Each block puts a range of consecutive rows in each of its columns:
+  // per column, its ranges sorted by first row (a handful) and merged into
+  // sorted, distinct rows. No sort of the rows themselves.
+  std::vector<int> range_outer(size_ + 1, 0);
   for (const Block& b : blocks_)
-    for (int j = 0; j < b.cols; ++j) outer[b.col + j + 1] += b.rows;
-  for (int c = 0; c < size_; ++c) outer[c + 1] += outer[c];
-  std::vector<int> inner(outer[size_]), fill(outer.begin(), outer.end() - 1);
+    for (int j = 0; j < b.cols; ++j) ++range_outer[b.col + j + 1];
+  for (int c = 0; c < size_; ++c) range_outer[c + 1] += range_outer[c];
+  std::vector<std::pair<int, int>> ranges(range_outer[size_]);  // [first, last) rows
+  std::vector<int> fill(range_outer.begin(), range_outer.end() - 1);
   for (const Block& b : blocks_)
-    for (int j = 0; j < b.cols; ++j)
-      for (int i = 0; i < b.rows; ++i) inner[fill[b.col + j]++] = b.row + i;
-  int kept = 0;
+    for (int j = 0; j < b.cols; ++j) ranges[fill[b.col + j]++] = {b.row, b.row + b.rows};
+  size_t entries = 0;  // with repeats where blocks overlap
+  for (const Block& b : blocks_) entries += static_cast<size_t>(b.rows) * static_cast<size_t>(b.cols);
+  std::vector<int> outer(size_ + 1, 0), inner;
+  inner.reserve(entries);
   for (int c = 0; c < size_; ++c) {
-    int* first = inner.data() + outer[c];
-    int* last = inner.data() + outer[c + 1];
+    auto first = ranges.begin() + range_outer[c], last = ranges.begin() + range_outer[c + 1];
     std::sort(first, last);
-    last = std::unique(first, last);
-    outer[c] = kept;
-    kept = static_cast<int>(std::copy(first, last, inner.data() + kept) - inner.data());
+    int next = 0;  // rows below it are in the column already
+    for (auto r = first; r != last; ++r) {
+      for (int i = std::max(r->first, next); i < r->second; ++i) inner.push_back(i);
+      next = std::max(next, r->second);
+    }
+    outer[c + 1] = static_cast<int>(inner.size());
   }
-  outer[size_] = kept;
-  inner.resize(kept);
   pattern_.resize(size_, size_);
   pattern_.resizeNonZeros(static_cast<Eigen::Index>(inner.size()));
   std::copy(outer.begin(), outer.end(), pattern_.outerIndexPtr());

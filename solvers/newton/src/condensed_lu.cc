@@ -90,18 +90,41 @@ void CondensedLu::analyze(const Eigen::SparseMatrix<double>& a) {
   }
   d.m = static_cast<int>(d.coupled_col.size());
   d.pieces.assign(d.blocks.size(), {});
-  for (int c = 0; c < d.n; ++c)
-    for (Eigen::SparseMatrix<double>::InnerIterator it(a, c); it; ++it) {
-      const int r = static_cast<int>(it.row());
-      const int rb = d.row_block[r], cb = d.col_block[c];
-      if (rb >= 0 && cb < 0) d.pieces[rb].cols.push_back(d.reduced_col[c]);
-      if (cb >= 0 && rb < 0) d.pieces[cb].rows.push_back(d.reduced_row[r]);
+  d.kind.assign(d.nnz, 0);
+  d.dest.assign(d.nnz, -1);
+  // First pass, in A's column order: each block's coupled columns (they
+  // come in increasing order: no sort, no search) and its coupled rows;
+  // the destinations inside a block (A_ll) and in A_lg, which only need
+  // the column's place in the block's list, its last entry.
+  std::vector<int> last_column(d.blocks.size(), -1), row_mark(d.n, -1);
+  for (int c = 0; c < d.n; ++c) {
+    const int cb = d.col_block[c];
+    for (int e = a.outerIndexPtr()[c]; e < a.outerIndexPtr()[c + 1]; ++e) {
+      const int r = a.innerIndexPtr()[e];
+      const int rb = d.row_block[r];
+      if (rb >= 0 && cb >= 0) {
+        if (rb != cb) continue;  // kind stays 0 with dest −1: reported by factorize
+        const int s = d.blocks[rb].size;
+        d.kind[e] = 1;
+        d.dest[e] = (r - d.blocks[rb].first_equation) + s * (c - d.blocks[cb].first_unknown);
+      } else if (rb >= 0) {
+        std::vector<int>& cols = d.pieces[rb].cols;
+        if (last_column[rb] != c) {
+          last_column[rb] = c;
+          cols.push_back(d.reduced_col[c]);
+        }
+        d.kind[e] = 2;
+        d.dest[e] = (r - d.blocks[rb].first_equation) + d.blocks[rb].size * static_cast<int>(cols.size() - 1);
+      } else if (cb >= 0 && row_mark[r] != cb) {
+        // A block's columns are consecutive: the mark drops repeats (rows
+        // come unsorted from several columns: sorted below).
+        row_mark[r] = cb;
+        d.pieces[cb].rows.push_back(d.reduced_row[r]);
+      }
     }
+  }
   for (Impl::Piece& p : d.pieces)
-    for (std::vector<int>* v : {&p.cols, &p.rows}) {
-      std::sort(v->begin(), v->end());
-      v->erase(std::unique(v->begin(), v->end()), v->end());
-    }
+    if (!std::is_sorted(p.rows.begin(), p.rows.end())) std::sort(p.rows.begin(), p.rows.end());
   // S's pattern, column by column: the coupled rows of A's column and the
   // rows of every block whose equations touch that column (a marker drops
   // repeats; each column is then sorted). Counting, not a sort of all
@@ -134,38 +157,33 @@ void CondensedLu::analyze(const Eigen::SparseMatrix<double>& a) {
   std::copy(outer.begin(), outer.end(), d.S.outerIndexPtr());
   std::copy(inner.begin(), inner.end(), d.S.innerIndexPtr());
   std::fill(d.S.valuePtr(), d.S.valuePtr() + inner.size(), 0.0);
-  auto slot = [&](int row, int col) {
-    const int* at = std::lower_bound(inner.data() + outer[col], inner.data() + outer[col + 1], row);
-    return static_cast<int>(at - inner.data());
-  };
-  auto position = [](const std::vector<int>& v, int x) {
-    return static_cast<int>(std::lower_bound(v.begin(), v.end(), x) - v.begin());
-  };
-  // Each entry of A: its destination.
-  d.kind.assign(d.nnz, 0);
-  d.dest.assign(d.nnz, -1);
+  // Second pass: the destinations in S (a coupled column's rows scattered
+  // to their value index first) and in A_gl (the block's rows scattered to
+  // their place in its list, once per block).
+  std::vector<int> where(d.m, -1);
+  int scattered_block = -1;
   for (int c = 0; c < d.n; ++c) {
     const int cb = d.col_block[c];
+    if (cb < 0) {
+      const int cc = d.reduced_col[c];
+      for (int e = outer[cc]; e < outer[cc + 1]; ++e) where[inner[e]] = e;
+    } else if (cb != scattered_block) {
+      scattered_block = cb;
+      const std::vector<int>& rows = d.pieces[cb].rows;
+      for (size_t i = 0; i < rows.size(); ++i) where[rows[i]] = static_cast<int>(i);
+    }
     for (int e = a.outerIndexPtr()[c]; e < a.outerIndexPtr()[c + 1]; ++e) {
       const int r = a.innerIndexPtr()[e];
-      const int rb = d.row_block[r];
-      if (rb >= 0 && cb >= 0) {
-        if (rb != cb) continue;  // kind stays 0 with dest −1: reported by factorize
-        const int s = d.blocks[rb].size;
-        d.kind[e] = 1;
-        d.dest[e] = (r - d.blocks[rb].first_equation) + s * (c - d.blocks[cb].first_unknown);
-      } else if (rb >= 0) {
-        const int s = d.blocks[rb].size;
-        d.kind[e] = 2;
-        d.dest[e] = (r - d.blocks[rb].first_equation) + s * position(d.pieces[rb].cols, d.reduced_col[c]);
-      } else if (cb >= 0) {
+      if (d.row_block[r] >= 0) continue;  // kinds 1 and 2, done
+      if (cb >= 0) {
         const int rows = static_cast<int>(d.pieces[cb].rows.size());
         d.kind[e] = 3;
-        d.dest[e] = position(d.pieces[cb].rows, d.reduced_row[r]) + rows * (c - d.blocks[cb].first_unknown);
+        d.dest[e] = where[d.reduced_row[r]] + rows * (c - d.blocks[cb].first_unknown);
       } else {
-        d.dest[e] = slot(d.reduced_row[r], d.reduced_col[c]);
+        d.dest[e] = where[d.reduced_row[r]];
       }
     }
+    if (cb < 0) scattered_block = -1;  // `where` now holds S's positions
   }
   for (size_t b = 0; b < d.blocks.size(); ++b) {
     Impl::Piece& p = d.pieces[b];
