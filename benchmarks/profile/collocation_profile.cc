@@ -5,6 +5,9 @@
 // spiral states and constant costates); vls: vls_thesis/collocation
 // (libopt::solve, defect 1e-6, from vls::cold_start_guess, verification
 // included). Prints per run the answer, the counts and the wall time.
+// PROFILE_VERBOSE: Newton's and the mesh passes' lines, timed from the
+// solve's start; PROFILE_GUESS_POINTS (orbit): the spiral guess's points
+// (default 21, as the harness).
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
@@ -33,7 +36,8 @@ CollocationScheme scheme() {
 void orbit() {
   IndirectMpbvp bvp(orbit_raising::make_problem());
   PhaseGuess g;
-  static_cast<StateGuess&>(g) = orbit_raising::spiral_state_guess();
+  const char* gp = std::getenv("PROFILE_GUESS_POINTS");
+  static_cast<StateGuess&>(g) = orbit_raising::spiral_state_guess({}, gp ? std::atoi(gp) : 21);
   g.lambda = Eigen::Vector4d(-1.0, 0.0, -1.0, -1.0);
   CollocationOptions o;
   o.residual_tolerance = 1e-8;

@@ -111,3 +111,37 @@ TEST_CASE("condensed LU: blocks outside the matrix or overlapping are reported, 
   lu.factorize(m.a);
   CHECK(lu.message().find("outside") != std::string::npos);
 }
+
+TEST_CASE("condensed LU: scattered couplings (blocks in few, different rows and columns) solve exactly") {
+  // Each block's unknowns appear in a random few coupled rows, a different
+  // set per column, and its equations touch a random few coupled columns:
+  // the index maps of analyze must not rely on the collocation layout.
+  std::mt19937 rng(11);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  const int local = 3, blocks = 6, coupled = 10;
+  const int n = blocks * local + coupled;
+  std::uniform_int_distribution<int> pick(0, coupled - 1);
+  std::vector<LocalBlock> declared;
+  std::vector<Eigen::Triplet<double>> t;
+  // Coupled unknowns and equations first (0 … coupled−1), then the blocks.
+  for (int b = 0; b < blocks; ++b) declared.push_back({coupled + b * local, coupled + b * local, local});
+  for (int i = 0; i < n; ++i) t.emplace_back(i, i, 6.0);
+  for (const LocalBlock& k : declared)
+    for (int i = 0; i < local; ++i) {
+      for (int j = 0; j < local; ++j) t.emplace_back(k.first_equation + i, k.first_unknown + j, u(rng));
+      for (int e = 0; e < 2; ++e) {
+        t.emplace_back(pick(rng), k.first_unknown + i, u(rng));   // A_gl: scattered rows
+        t.emplace_back(k.first_equation + i, pick(rng), u(rng));  // A_lg: scattered columns
+      }
+    }
+  for (int e = 0; e < 3 * coupled; ++e) t.emplace_back(pick(rng), pick(rng), u(rng));
+  Eigen::SparseMatrix<double> a(n, n);
+  a.setFromTriplets(t.begin(), t.end());
+  a.makeCompressed();
+  const Eigen::VectorXd b = Eigen::VectorXd::LinSpaced(n, 1.0, -1.0);
+  const Eigen::VectorXd exact = Eigen::MatrixXd(a).fullPivLu().solve(b);
+  CondensedLu lu(declared, SparseLuBackend::kKlu);
+  lu.analyze(a);
+  REQUIRE(lu.factorize(a));
+  CHECK((lu.solve(b) - exact).cwiseAbs().maxCoeff() < 1e-12 * (1.0 + exact.cwiseAbs().maxCoeff()));
+}
