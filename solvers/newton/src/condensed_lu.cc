@@ -24,7 +24,13 @@ struct CondensedLu::Impl {
   // −A_gl A_ll⁻¹ A_lg lands in S's values.
   struct Piece {
     std::vector<int> cols, rows, slots;
-    Eigen::MatrixXd A_ll, A_lg, A_gl, X, update;  // X = A_ll⁻¹ A_lg
+    // The update −A_gl A_ll⁻¹ A_lg through whichever side has fewer
+    // right-hand sides: X = A_ll⁻¹ A_lg (one per coupled column) or, when
+    // the block touches fewer coupled rows than columns (a collocation
+    // interval: one node's equations, both nodes' unknowns), W = A_gl A_ll⁻¹
+    // by the transposed solve, half the triangular solves there.
+    Eigen::MatrixXd A_ll, A_lg, A_gl, X, W, Wt, update;
+    bool by_rows = false;  // W, not X
     Eigen::PartialPivLU<Eigen::MatrixXd> lu;
   };
   std::vector<Piece> pieces;
@@ -243,8 +249,15 @@ bool CondensedLu::factorize(const Eigen::SparseMatrix<double>& a) {
       message_ = "a condensed block is singular to working precision";
       return false;
     }
-    p.X = p.lu.solve(p.A_lg);
-    p.update.noalias() = p.A_gl * p.X;
+    p.by_rows = p.A_gl.rows() < p.A_lg.cols();
+    if (p.by_rows) {
+      p.Wt = p.lu.transpose().solve(p.A_gl.transpose());  // A_ll⁻ᵀ A_glᵀ
+      p.W = p.Wt.transpose();
+      p.update.noalias() = p.W * p.A_lg;
+    } else {
+      p.X = p.lu.solve(p.A_lg);
+      p.update.noalias() = p.A_gl * p.X;
+    }
     for (Eigen::Index i = 0; i < p.update.size(); ++i) S[p.slots[i]] -= p.update.data()[i];
   }
   if (!d.sparse.factorize(d.S)) {
@@ -259,11 +272,19 @@ Eigen::VectorXd CondensedLu::solve(const Eigen::VectorXd& rhs) const {
   const Impl& d = *impl_;
   Eigen::VectorXd g(d.m);
   for (int i = 0; i < d.m; ++i) g(i) = rhs(d.coupled_row[i]);
+  // y = A_ll⁻¹ b_l (kept for the back substitution through X), and
+  // g = b_g − A_gl A_ll⁻¹ b_l.
   std::vector<Eigen::VectorXd> y(d.blocks.size());
   for (size_t b = 0; b < d.blocks.size(); ++b) {
     const Impl::Piece& p = d.pieces[b];
-    y[b] = p.lu.solve(rhs.segment(d.blocks[b].first_equation, d.blocks[b].size));
-    const Eigen::VectorXd t = p.A_gl * y[b];
+    const auto local = rhs.segment(d.blocks[b].first_equation, d.blocks[b].size);
+    Eigen::VectorXd t;
+    if (p.by_rows) {
+      t.noalias() = p.W * local;
+    } else {
+      y[b] = p.lu.solve(local);
+      t.noalias() = p.A_gl * y[b];
+    }
     for (size_t i = 0; i < p.rows.size(); ++i) g(p.rows[i]) -= t(static_cast<Eigen::Index>(i));
   }
   const Eigen::VectorXd xg = d.sparse.solve(g);
@@ -273,7 +294,12 @@ Eigen::VectorXd CondensedLu::solve(const Eigen::VectorXd& rhs) const {
     const Impl::Piece& p = d.pieces[b];
     Eigen::VectorXd xc(static_cast<Eigen::Index>(p.cols.size()));
     for (size_t j = 0; j < p.cols.size(); ++j) xc(static_cast<Eigen::Index>(j)) = xg(p.cols[j]);
-    x.segment(d.blocks[b].first_unknown, d.blocks[b].size) = y[b] - p.X * xc;
+    // x_l = A_ll⁻¹ (b_l − A_lg x_g)
+    if (p.by_rows)
+      x.segment(d.blocks[b].first_unknown, d.blocks[b].size) =
+          p.lu.solve(rhs.segment(d.blocks[b].first_equation, d.blocks[b].size) - p.A_lg * xc);
+    else
+      x.segment(d.blocks[b].first_unknown, d.blocks[b].size) = y[b] - p.X * xc;
   }
   return x;
 }
