@@ -127,6 +127,7 @@ void vls3d(const std::string& configuration) {
   SolveOptions o;
   o.method = SolveMethod::kDirect;
   o.guess_points = 11;
+  if (std::getenv("PROFILE_NODES")) o.direct.nodes = std::atoi(std::getenv("PROFILE_NODES"));
   profile_options(&o.direct);
   const SolveResult r = solve(problem, o, &guess);
   std::printf("vls3d %s: %s m_f = %.7f, %d iterations, %.4f s (%s)\n", configuration.c_str(),

@@ -9,6 +9,8 @@
 #include <catch2/catch.hpp>
 
 #include "libopt/problems/orbit_raising.h"
+#include "libopt/problems/vls/ascent3d.h"
+#include "libopt/problems/vls/guess3d.h"
 #include "transcription.h"
 #include "two_phase_jump.h"
 #include "unit_vector_orbit.h"
@@ -153,11 +155,12 @@ struct Check {
   double grad = 0.0, jac = 0.0, hess = 0.0;  // max abs errors, relative to 1 + |value|
 };
 
-Check check_derivatives(const Transcription& nlp, unsigned seed) {
+Check check_derivatives(const Transcription& nlp, unsigned seed,
+                        const std::vector<StateGuess>* guess = nullptr, double spread = 0.1) {
   const int n = nlp.num_variables(), m = nlp.num_constraints();
   std::mt19937 rng(seed);
-  std::uniform_real_distribution<double> noise(-0.1, 0.1), mult(-1.0, 1.0);
-  Eigen::VectorXd x = nlp.initial_point(nullptr);
+  std::uniform_real_distribution<double> noise(-spread, spread), mult(-1.0, 1.0);
+  Eigen::VectorXd x = nlp.initial_point(guess);
   for (int i = 0; i < n; ++i) x(i) += noise(rng);
   Eigen::VectorXd lambda(m);
   for (int i = 0; i < m; ++i) lambda(i) = mult(rng);
@@ -322,4 +325,28 @@ TEST_CASE("direct NLP derivatives match finite differences: a unit-vector contro
   CHECK(c.grad < 1e-7);
   CHECK(c.jac < 1e-7);
   CHECK(c.hess < 1e-6);
+}
+
+TEST_CASE("direct NLP derivatives match finite differences: the five-phase 3-D VLS ascent") {
+  // Aerodynamics, staging jumps, a coast without controls, free event
+  // times, the orbit insertion: near the cold-start guess (scaled
+  // perturbations of 0.1). Ipopt's own derivative checker flags rows here
+  // (finite differences 0 against exact −1) because it tests at a random
+  // point up to 10 scaled units away, where the vehicle flies underground
+  // and the density formula's growth makes defects of 10²⁵, beyond the
+  // resolution of a difference of 10⁻⁸: not an error of the derivatives.
+  const vls::Configuration c = vls::named_configuration("vls-4stage");
+  const double inclination = std::abs(vls::pad_latitude_rad(c));
+  const OcpProblem ocp = vls::make_problem_3d(c, vls::Ascent3dOptions{}, inclination, c.mission.target_radius_m);
+  const Guess guess = vls::initial_guess_3d(c, ocp, inclination, c.mission.target_radius_m,
+                                            vls::Ascent3dOptions{}, vls::AzimuthBranch::kNorthward, 11);
+  const OcpProblem applied = guess.apply_to(ocp);
+  std::vector<Eigen::VectorXd> tau(applied.num_phases(), Eigen::VectorXd::LinSpaced(4, 0.0, 1.0));
+  const Transcription nlp(applied, tau);
+  const std::vector<StateGuess> sg = guess.state_guesses();
+  const Check ch = check_derivatives(nlp, 7, &sg);
+  INFO("grad " << ch.grad << " jac " << ch.jac << " hess " << ch.hess);
+  CHECK(ch.grad < 1e-7);
+  CHECK(ch.jac < 1e-6);
+  CHECK(ch.hess < 1e-5);
 }
