@@ -23,12 +23,14 @@ using namespace libopt;
 
 namespace {
 
-// PROFILE_THREADS=N: DirectOptions::threads. PROFILE_PRINT_LEVEL=N:
+// PROFILE_THREADS=N: DirectOptions::threads; PROFILE_RESTART=N:
+// DirectOptions::barrier_restart_iterations. PROFILE_PRINT_LEVEL=N:
 // Ipopt's iteration log at print_level N (e.g. 5: one line per iteration
 // with the inertia corrections), on stdout. PROFILE_IPOPT="name=value
 // name=value": Ipopt options (an integer, else a number, else a string).
 void profile_options(DirectOptions* o) {
   if (std::getenv("PROFILE_THREADS")) o->threads = std::atoi(std::getenv("PROFILE_THREADS"));
+  if (std::getenv("PROFILE_RESTART")) o->barrier_restart_iterations = std::atoi(std::getenv("PROFILE_RESTART"));
   if (const char* list = std::getenv("PROFILE_IPOPT")) {
     std::istringstream in(list);
     std::string entry;
@@ -120,7 +122,11 @@ void vls_thesis() {
 // vls3d_4stage/direct row (`vls-4stage`).
 void vls3d(const std::string& configuration) {
   const vls::Configuration c = vls::named_configuration(configuration);
-  const double inclination = std::abs(vls::pad_latitude_rad(c)), radius = c.mission.target_radius_m;
+  // PROFILE_ALTITUDE_KM=dh: the target orbit dh km higher (a neighbour
+  // of the default case, cold-started alike).
+  const char* dh = std::getenv("PROFILE_ALTITUDE_KM");
+  const double inclination = std::abs(vls::pad_latitude_rad(c)),
+               radius = c.mission.target_radius_m + (dh ? 1e3 * std::atof(dh) : 0.0);
   const OcpProblem problem = vls::make_problem_3d(c, vls::Ascent3dOptions{}, inclination, radius);
   const Guess guess = vls::initial_guess_3d(c, problem, inclination, radius, vls::Ascent3dOptions{},
                                             vls::AzimuthBranch::kNorthward, 11);

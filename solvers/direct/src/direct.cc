@@ -35,6 +35,7 @@ bool DirectOptions::validate(std::string* why) const {
       return fail("phase_nodes[" + std::to_string(k) + "] must be at least 2");
   if (!(std::isfinite(tolerance) && tolerance > 0)) return fail("tolerance must be positive");
   if (max_iterations < 0) return fail("max_iterations must be non-negative");
+  if (barrier_restart_iterations < 0) return fail("barrier_restart_iterations must be non-negative (0: off)");
   if (!(std::isfinite(mesh_tolerance) && mesh_tolerance > 0))
     return fail("mesh_tolerance must be positive");
   if (max_refinements < 0) return fail("max_refinements must be non-negative");
@@ -78,6 +79,7 @@ std::string DirectSummary::full_report() const {
     << corner_error_estimate << "; " << node_only_path_constraints
     << " state constraints at the nodes only\n"
     << "  evaluation threads:   " << threads << "\n"
+    << "  barrier restarts:     " << barrier_restarts << " (first mesh)\n"
     << "  Hessian:              " << (hessian_fallback ? "limited-memory (" + hessian_fallback_reason + ")" : std::string("as requested")) << "\n"
     << "  wall time:            " << wall_time_s << " s (evaluations " << evaluation_time_s << " s, Ipopt "
     << ipopt_time_s << " s, mesh refinement " << mesh_time_s << " s)\n";
@@ -312,8 +314,35 @@ DirectResult solve_direct(const OcpProblem& problem, const std::vector<StateGues
            "direct: solving on " + std::to_string(total_nodes(mesh)) + " nodes (" +
                std::to_string(nlp->num_variables()) + " variables, " +
                std::to_string(nlp->num_constraints()) + " constraints)");
-    run = direct_internal::run_ipopt(*nlp, x0, solve_options, &pools, warm.get());
-    count_evaluations(run, &sum);
+    const bool restartable = !warm && options.barrier_restart_iterations > 0 &&
+                             options.barrier_restart_iterations < options.max_iterations &&
+                             !options.ipopt_string_options.count("mu_strategy");
+    if (restartable) {
+      // The adaptive μ rule for a few iterations, then the monotone one,
+      // then the adaptive one with the whole budget (DirectOptions).
+      DirectOptions attempt = solve_options;
+      attempt.max_iterations = options.barrier_restart_iterations;
+      for (int k = 0;; ++k) {
+        run = direct_internal::run_ipopt(*nlp, x0, attempt, &pools);
+        count_evaluations(run, &sum);
+        // Any other end of the first attempt is the old path's end too
+        // (the same iterates up to the cap).
+        const bool again = (k == 0 && run.status == Status::kMaxIterations) ||
+                           (k == 1 && run.status != Status::kConverged);
+        if (!again) break;
+        sum.iterations += run.iterations;
+        ++sum.barrier_restarts;
+        attempt = solve_options;
+        if (k == 0) attempt.ipopt_string_options["mu_strategy"] = "monotone";
+        log_if(options.log, LogLevel::kDebug,
+               "direct: first mesh not converged in " + std::to_string(run.iterations) + " iterations (" +
+                   run.ipopt_status + "); again with the " + (k == 0 ? "monotone" : "adaptive") +
+                   " barrier rule");
+      }
+    } else {
+      run = direct_internal::run_ipopt(*nlp, x0, solve_options, &pools, warm.get());
+      count_evaluations(run, &sum);
+    }
     const bool hessian_nan = run.status == Status::kNanDetected && run.hessian_failed;
     // (Not after the iteration limit: that is the caller's budget.)
     const bool failed = (run.status == Status::kInfeasible && options.retry_infeasible) ||

@@ -98,6 +98,24 @@ struct DirectOptions {
   // such a start far off (on a second-order state constraint, into a
   // distant local optimum). libopt::solve's control-rate form uses 1e-3.
   double max_barrier_parameter = 0.0;
+  // A second barrier rule for the first mesh (off by default). Ipopt's
+  // adaptive μ rule, used by default, is fastest where it works, but on
+  // hard cold starts its path is chaotic: the five-phase 3-D VLS ascent
+  // from its cold-start guess took 28 to 494 iterations (one failing) for
+  // target orbits 5 to 40 km apart, and the monotone rule
+  // (Fiacco–McCormick) was fast on every case where the adaptive one was
+  // slow (and slow on others). With N > 0 the first mesh's solve (not a
+  // warm start after a refinement) gets N iterations with the adaptive
+  // rule; if it has not converged by then it starts again from the same
+  // point with the monotone rule and the full max_iterations, and if that
+  // does not converge either, once more with the adaptive rule and the
+  // full budget (the path without restarts). A restart can end at another
+  // local optimum: on the planar VLS ascent under a 45 kPa cap, N = 40
+  // gave t_f = 330.517 s instead of 330.508 s, hence off by default
+  // (vls_ascent's 3-D cold starts use 40: docs/sweep.md). Ignored when
+  // ipopt_string_options sets mu_strategy. Counted in
+  // DirectSummary::barrier_restarts.
+  int barrier_restart_iterations = 0;
   // Threads evaluating the points of the transcription (their functions,
   // first and second derivatives) in Ipopt's callbacks: the caller and
   // threads − 1 workers; 0: one per hardware thread. The values, and so
@@ -148,6 +166,7 @@ struct DirectSummary {
   double corner_error_estimate = 0.0;  // max over those once resolved (not held to the target)
   int node_only_path_constraints = 0;  // pure state constraints enforced at the nodes only
   bool hessian_fallback = false;   // the exact-Hessian solve failed: quasi-Newton used
+  int barrier_restarts = 0;        // first-mesh restarts with another μ rule (DirectOptions)
   int threads = 1;                 // evaluating the points (DirectOptions::threads resolved)
   std::string hessian_fallback_reason;
   double wall_time_s = 0.0;
