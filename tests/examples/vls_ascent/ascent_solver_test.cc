@@ -88,9 +88,11 @@ TEST_CASE("vls-4stage with its coast: maximum final mass, verified") {
 // The direct path from the same cold start. Without the coast's bound
 // r ≥ R_E (vls::make_problem) it ended in a worse local optimum whose coast
 // of 2344 s fell to r = 1806 km, through the Earth (m_f = 471.2 kg), and
-// passed re-simulation. Measured: 485.075066 kg, coast 427.66314 s, 240
-// Ipopt iterations, about 20 s (Release).
-TEST_CASE("vls-4stage by the direct path: above the surface, the collocation optimum", "[slow]") {
+// passed re-simulation. Measured: 485.075066 kg, coast 427.66314 s, in
+// 59 Ipopt iterations, 0.8 s (Release), with the driver's restart of the
+// first mesh under the monotone barrier rule after 40 iterations; 240
+// iterations and about 20 s without it.
+TEST_CASE("vls-4stage by the direct path: above the surface, the collocation optimum") {
   AscentOptions o;
   o.method = "direct";
   const AscentResult r = vls_ascent::solve_ascent(vls::named_configuration("vls-4stage"), o);
@@ -104,6 +106,7 @@ TEST_CASE("vls-4stage by the direct path: above the surface, the collocation opt
   // direct mesh's discretisation error.
   CHECK(final_mass(r) == Approx(485.074895).margin(2e-4));
   CHECK(r.trajectory.event_times(4) - r.trajectory.event_times(3) == Approx(427.6631).margin(1e-3));
+  CHECK(r.iterations <= 60);  // the restart taken (240 without it)
 }
 
 TEST_CASE("nominal-3stage and vls-4stage without coast are diagnosed unreachable with evidence") {
