@@ -316,7 +316,8 @@ DirectResult solve_direct(const OcpProblem& problem, const std::vector<StateGues
                std::to_string(nlp->num_constraints()) + " constraints)");
     const bool restartable = !warm && options.barrier_restart_iterations > 0 &&
                              options.barrier_restart_iterations < options.max_iterations &&
-                             !options.ipopt_string_options.count("mu_strategy");
+                             !options.ipopt_string_options.count("mu_strategy") &&
+                             !options.ipopt_integer_options.count("max_iter");  // it would override the cap
     if (restartable) {
       // The adaptive μ rule for a few iterations, then the monotone one,
       // then the adaptive one with the whole budget (DirectOptions).

@@ -56,6 +56,22 @@ TEST_CASE("direct: a first mesh over the restart cap is solved again with the mo
   CHECK(same.summary.iterations == plain.summary.iterations);
   CHECK(final_radius(same) == final_radius(plain));
 
+  // A budget too small for every rule: all three attempts run (adaptive
+  // to the cap, monotone, adaptive with the whole budget) and the solve
+  // ends at the iteration limit, every attempt counted.
+  DirectOptions tight;
+  tight.barrier_restart_iterations = 3;
+  tight.max_iterations = 6;
+  const DirectResult spent = orbit(tight);
+  CHECK(spent.status == Status::kMaxIterations);
+  CHECK(spent.summary.barrier_restarts == 2);
+  CHECK(spent.summary.iterations == 3 + 6 + 6);
+
+  // A caller's own Ipopt max_iter would override the cap: no restart.
+  DirectOptions budget = capped;
+  budget.ipopt_integer_options["max_iter"] = 3000;
+  CHECK(orbit(budget).summary.barrier_restarts == 0);
+
   DirectOptions negative;
   negative.barrier_restart_iterations = -1;
   std::string why;

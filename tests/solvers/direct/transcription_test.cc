@@ -156,10 +156,10 @@ struct Check {
 };
 
 Check check_derivatives(const Transcription& nlp, unsigned seed,
-                        const std::vector<StateGuess>* guess = nullptr, double spread = 0.1) {
+                        const std::vector<StateGuess>* guess = nullptr) {
   const int n = nlp.num_variables(), m = nlp.num_constraints();
   std::mt19937 rng(seed);
-  std::uniform_real_distribution<double> noise(-spread, spread), mult(-1.0, 1.0);
+  std::uniform_real_distribution<double> noise(-0.1, 0.1), mult(-1.0, 1.0);
   Eigen::VectorXd x = nlp.initial_point(guess);
   for (int i = 0; i < n; ++i) x(i) += noise(rng);
   Eigen::VectorXd lambda(m);

@@ -113,7 +113,9 @@ struct DirectOptions {
   // local optimum: on the planar VLS ascent under a 45 kPa cap, N = 40
   // gave t_f = 330.517 s instead of 330.508 s, hence off by default
   // (vls_ascent's 3-D cold starts use 40: docs/sweep.md). Ignored when
-  // ipopt_string_options sets mu_strategy. Counted in
+  // ipopt_string_options sets mu_strategy or ipopt_integer_options sets
+  // max_iter (the caller's rule, or a budget that would override the
+  // cap). Counted in
   // DirectSummary::barrier_restarts.
   int barrier_restart_iterations = 0;
   // Threads evaluating the points of the transcription (their functions,
