@@ -7,7 +7,9 @@
 // included). Prints per run the answer, the counts and the wall time.
 // PROFILE_VERBOSE: Newton's and the mesh passes' lines, timed from the
 // solve's start; PROFILE_GUESS_POINTS (orbit): the spiral guess's points
-// (default 21, as the harness).
+// (default 21, as the harness); PROFILE_MAX_REFINEMENTS (orbit): stop
+// after that many mesh passes (the answer of an earlier pass);
+// PROFILE_UMFPACK (orbit): UMFPACK instead of KLU for the sparse part.
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
@@ -42,6 +44,8 @@ void orbit() {
   CollocationOptions o;
   o.residual_tolerance = 1e-8;
   o.scheme = scheme();
+  if (const char* m = std::getenv("PROFILE_MAX_REFINEMENTS")) o.max_refinements = std::atoi(m);
+  if (std::getenv("PROFILE_UMFPACK")) o.newton.linear_solver = SparseLuBackend::kUmfpack;
   const auto start = std::chrono::steady_clock::now();
   if (std::getenv("PROFILE_VERBOSE"))  // each line with the time since the solve began
     o.newton.log = [start](LogLevel, const std::string& line) {

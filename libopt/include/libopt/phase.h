@@ -178,8 +178,8 @@ void normalize(AdFixed2<N>&, int) {}
 // unless the type declares `static constexpr int kMaxAdVariables = N;`
 // (e.g. 16 or 24 for a 3-D phase). Every class is a full instantiation of
 // the user's functions with AD types (first order and Jet2), so only the ones a statement
-// can use are compiled: a phase of up to 8 variables costs the 1, 2 and 8
-// classes; a declared N adds one class of N (and one of 12 when N > 12);
+// can use are compiled: a phase of up to 8 variables costs the 1, 2, 6 and
+// 8 classes; a declared N adds one class of N (and one of 12 when N > 12);
 // above the largest compiled class the dynamically sized type serves any
 // size (no cap, slower).
 template <class P, class = void>
@@ -189,7 +189,7 @@ struct DeclaredAdVariables<P, std::void_t<decltype(P::kMaxAdVariables)>>
     : std::integral_constant<int, P::kMaxAdVariables> {};
 
 // Calls `f` with a value of the smallest AD type of order `order` (1 or 2)
-// that holds `nv` variables: fixed sizes 1 and 2 (second order), 8, 10
+// that holds `nv` variables: fixed sizes 1, 2 and 6 (second order), 8, 10
 // (second order) and 12 when `Large` is above 12, and `Large` when above 8;
 // else the dynamically sized type. `f` receives a default-constructed
 // scalar only for its type.
@@ -221,6 +221,14 @@ void with_ad_type(int nv, F&& f) {
     }
     if (nv == 2) {
       f(AdFixed2<2>());
+      return;
+    }
+    // A second-order scalar holds 1 + n + n(n+1)/2 numbers: 28 in the
+    // 6-slot class against 45 in the 8-slot one, for the small phases
+    // (e.g. the planar ascent's 5 states and 1 control, the orbit
+    // transfer's 4 and 1).
+    if (nv <= 6) {
+      f(AdFixed2<6>());
       return;
     }
     if (nv <= 8) {

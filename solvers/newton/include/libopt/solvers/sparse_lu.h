@@ -20,7 +20,10 @@ class SparseLu {
   SparseLu& operator=(const SparseLu&) = delete;
   // Symbolic analysis, needed again only when the sparsity pattern changes.
   void analyze(const Eigen::SparseMatrix<double>& a);
-  // Numeric factorisation; false (with message()) when singular.
+  // Numeric factorisation; false (with message()) when singular. KLU
+  // refactorises a pattern it has factorised before with the same pivot
+  // sequence, and pivots again when that loses accuracy (sparse_lu.cc).
+  // A pattern other than the analysed one is analysed first.
   bool factorize(const Eigen::SparseMatrix<double>& a);
   // Solves A x = b with the last factorisation.
   Eigen::VectorXd solve(const Eigen::VectorXd& b) const;
