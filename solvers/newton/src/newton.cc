@@ -14,8 +14,28 @@ namespace {
 constexpr int kChordSteps = 4;
 constexpr double kChordContraction = 0.1;
 
+// The convergence test's norm (NewtonOptions::tolerance).
 double scaled_norm(const Eigen::VectorXd& d, const Eigen::VectorXd& z) {
   return (d.array().abs() / (1.0 + z.array().abs())).maxCoeff();
+}
+
+// The damping strategy's norm: the root mean square of the same scaled
+// components, as NLEQ-ERR's scaled Euclidean norm. Its estimates of the
+// nonlinearity average over the unknowns; in the maximum norm one strongly
+// nonlinear component (a costate at a coarse interval) dictates every
+// step, and the steps stay short for many iterations.
+double rms_norm(const Eigen::VectorXd& d, const Eigen::VectorXd& z) {
+  return std::sqrt((d.array() / (1.0 + z.array().abs())).square().mean());
+}
+
+// Deuflhard's estimate of the damping that keeps the Newton path's
+// linearisation error at half the step: ½ |Δ| λ² / |Δ̄ − (1 − λ) Δ| for the
+// correction Δ, the damping λ tried and the simplified correction Δ̄ there
+// (NLEQ-ERR's μ'); 1 when the trial point is where the linear model said.
+double damping_estimate(const Eigen::VectorXd& dz, const Eigen::VectorXd& simplified, double damping,
+                        const Eigen::VectorXd& z) {
+  const double deviation = rms_norm(simplified - (1.0 - damping) * dz, z);
+  return deviation > 0.0 ? 0.5 * rms_norm(dz, z) * damping * damping / deviation : 1.0;
 }
 
 // J's factorisation: sparse LU, or with the system's local blocks condensed.
@@ -65,6 +85,12 @@ NewtonSummary solve_newton(NewtonSystem& system, Eigen::VectorXd& z, const Newto
   std::string error;
   std::vector<int> pattern_outer, pattern_inner;
   double damping = 1.0;
+  // The last accepted damped step, for the next damping's prediction: its
+  // correction, the simplified correction at the point it reached, and the
+  // damping (none after a full step's chord steps).
+  bool have_last = false;
+  double last_norm = 0.0, last_damping = 1.0;
+  Eigen::VectorXd last_bar;
   for (int it = 0; it < options.max_iterations; ++it) {
     s.iterations = it + 1;
     ++s.jacobian_evaluations;
@@ -125,16 +151,46 @@ NewtonSummary solve_newton(NewtonSystem& system, Eigen::VectorXd& z, const Newto
       return s;
     };
     if (norm_dz <= options.tolerance) return converge(dz);
-    // Damping: predicted from the last step, grown towards 1.
-    damping = std::min(1.0, 2.0 * damping);
+    // Damping, Deuflhard's error-oriented strategy (NLEQ-ERR; Deuflhard,
+    // Newton Methods for Nonlinear Problems, 2004, sec. 3.3): predicted
+    // from the last step's contraction,
+    //   λ = min(1, |Δ_{k−1}| |Δ̄_k| / (|Δ̄_k − Δ_k| |Δ_k|) λ_{k−1}),
+    // then each trial accepted by the restricted monotonicity test
+    // |Δ̄| ≤ (1 − λ/4) |Δ|, corrected to min(λ/2, μ') when it fails and
+    // raised to min(1, μ') (tried once) when μ' shows a step four times
+    // longer safe. The test and the estimates in the RMS norm.
+    const double rms_dz = rms_norm(dz, z);
+    if (have_last) {
+      const double deviation = rms_norm(last_bar - dz, z) * rms_dz;
+      damping = deviation > 0.0 ? std::min(1.0, last_norm * rms_norm(last_bar, z) / deviation * last_damping) : 1.0;
+      damping = std::max(damping, options.min_damping);
+    } else {
+      damping = std::min(1.0, 2.0 * damping);
+    }
     bool accepted = false;
+    bool reduced = false;            // a trial of this iteration failed
+    double accepted_damping = 0.0;   // passed the test before a raised trial
     while (damping >= options.min_damping) {
       const Eigen::VectorXd z_trial = z + damping * dz;
       ++s.residual_evaluations;
-      if (system.residual(z_trial, F_trial, &error) && F_trial.allFinite()) {
-        const Eigen::VectorXd simplified = lu.solve(-F_trial);
+      Eigen::VectorXd simplified;
+      const bool evaluated = system.residual(z_trial, F_trial, &error) && F_trial.allFinite();
+      if (evaluated) {
+        simplified = lu.solve(-F_trial);
         const double norm_bar = scaled_norm(simplified, z);
-        if (norm_bar <= (1.0 - damping / 4.0) * norm_dz || norm_bar <= options.tolerance) {
+        if (rms_norm(simplified, z) <= (1.0 - damping / 4.0) * rms_dz || norm_bar <= options.tolerance) {
+          if (damping < 1.0 && !reduced && accepted_damping == 0.0) {
+            const double raised = std::min(1.0, damping_estimate(dz, simplified, damping, z));
+            if (raised >= 4.0 * damping) {
+              accepted_damping = damping;
+              damping = raised;
+              continue;
+            }
+          }
+          have_last = true;
+          last_norm = rms_dz;
+          last_damping = damping;
+          last_bar = simplified;
           z = z_trial;
           // After a full step the simplified correction is the next Newton
           // correction to first order (NLEQ-ERR's test): when it is below
@@ -157,6 +213,7 @@ NewtonSummary solve_newton(NewtonSystem& system, Eigen::VectorXd& z, const Newto
               const double nn = scaled_norm(next, z_chord);
               if (!(nn <= kChordContraction * nb)) break;  // not contracting: a new Jacobian at z
               z = z_chord;
+              have_last = false;  // the next correction starts from a full step
               previous = nb;
               nb = nn;
               bar = std::move(next);
@@ -173,7 +230,13 @@ NewtonSummary solve_newton(NewtonSystem& system, Eigen::VectorXd& z, const Newto
           break;
         }
       }
-      damping *= 0.5;
+      if (accepted_damping > 0.0) {  // the raised trial failed: back to the one that passed
+        damping = accepted_damping;
+        reduced = true;
+        continue;
+      }
+      reduced = true;
+      damping = evaluated ? std::min(0.5 * damping, damping_estimate(dz, simplified, damping, z)) : 0.5 * damping;
     }
     if (!accepted) {
       s.status = Status::kLineSearchFailure;

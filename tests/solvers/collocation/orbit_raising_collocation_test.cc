@@ -31,4 +31,9 @@ TEST_CASE("Bryson-Ho orbit transfer by collocation from a constant-costate guess
   // The higher-order formulas need far fewer points (Simpson: 1072).
   if (scheme == CollocationScheme::kLobatto5) CHECK(result.summary.mesh_points < 400);
   CHECK(result.summary.boundary_residual <= 1e-8);
+  // Newton over all passes: 9 / 8 / 6 with the damping predicted and
+  // corrected from the contraction (newton.h); 11 / 10 / 11 when it was
+  // halved on failure and doubled per iteration.
+  const int most = scheme == CollocationScheme::kHermiteSimpson ? 9 : scheme == CollocationScheme::kLobatto4 ? 8 : 6;
+  CHECK(result.summary.newton_iterations <= most);
 }

@@ -102,3 +102,54 @@ TEST_CASE("newton: without the final residual the same root costs one evaluation
   CHECK(sb.residual_norm >= sa.residual_norm);
   CHECK(sb.residual_norm < 1e-6);
 }
+
+namespace {
+
+// F_i(z) = atan(z_i − a_i) + 0.05 (z_i − z_{i−1}): from z = 10 the full
+// Newton step overshoots to about −150 (atan's slope is 1/101 there), so
+// the iteration must be damped far from the root and take full steps near
+// it.
+class Arctangents final : public NewtonSystem {
+ public:
+  explicit Arctangents(int n) : a_(Eigen::VectorXd::LinSpaced(n, 0.0, 1.0)) {}
+  int size() const override { return static_cast<int>(a_.size()); }
+  bool residual(const Eigen::VectorXd& z, Eigen::VectorXd& F, std::string*) override {
+    F.resize(size());
+    for (int i = 0; i < size(); ++i) F(i) = std::atan(z(i) - a_(i)) + 0.05 * (i > 0 ? z(i) - z(i - 1) : 0.0);
+    return true;
+  }
+  bool jacobian(const Eigen::VectorXd& z, Eigen::VectorXd& F, Eigen::SparseMatrix<double>& J,
+                std::string* e) override {
+    residual(z, F, e);
+    std::vector<Eigen::Triplet<double>> t;
+    for (int i = 0; i < size(); ++i) {
+      const double d = z(i) - a_(i);
+      t.emplace_back(i, i, 1.0 / (1.0 + d * d) + (i > 0 ? 0.05 : 0.0));
+      if (i > 0) t.emplace_back(i, i - 1, -0.05);
+    }
+    J.resize(size(), size());
+    J.setFromTriplets(t.begin(), t.end());
+    return true;
+  }
+
+ private:
+  Eigen::VectorXd a_;
+};
+
+}  // namespace
+
+TEST_CASE("newton: a step that overshoots far is damped, and full steps resume near the root") {
+  Arctangents system(10);
+  Eigen::VectorXd z = Eigen::VectorXd::Constant(10, 10.0);
+  const NewtonSummary s = solve_newton(system, z, {});
+  INFO(s.message);
+  REQUIRE(s.status == Status::kConverged);
+  Eigen::VectorXd F;
+  system.residual(z, F, nullptr);
+  CHECK(F.cwiseAbs().maxCoeff() < 1e-12);
+  // Damping predicted from the last step's contraction and corrected from
+  // each trial (newton.h): 5 Jacobians and 12 residuals; halving on failure
+  // and doubling per iteration took 6 and 15.
+  CHECK(s.iterations <= 5);
+  CHECK(s.residual_evaluations <= 12);
+}

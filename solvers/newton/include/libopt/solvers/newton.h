@@ -1,11 +1,15 @@
 #pragma once
 // Damped Newton method for F(z) = 0 with a sparse Jacobian (Deuflhard's
-// natural-monotonicity damping: a step is accepted when the simplified
+// error-oriented damping, NLEQ-ERR: a step is accepted when the simplified
 // correction J⁻¹F(z + λΔ) is smaller than the Newton correction Δ, which
-// is invariant under scaling of the equations). After a full step whose
-// simplified correction is under a tenth of Δ, up to four more simplified
-// (chord) steps reuse the factorisation, each while it contracts by 10
-// at least: near the root a residual then does a Jacobian's work.
+// is invariant under scaling of the equations; the damping λ is predicted
+// from the last step's contraction and corrected from each trial's
+// linearisation error, both in the RMS of the scaled corrections, so that
+// a short step is lengthened as soon as the problem allows). After a full
+// step whose simplified correction is under a tenth of Δ, up to four more
+// simplified (chord) steps reuse the factorisation, each while it
+// contracts by 10 at least: near the root a residual then does a
+// Jacobian's work.
 // Converged when a simplified correction after a full step (or the
 // Newton correction itself) is below the tolerance.
 
