@@ -13,6 +13,14 @@ namespace {
 // simplified correction falls to at most this fraction of the last one.
 constexpr int kChordSteps = 4;
 constexpr double kChordContraction = 0.1;
+// The predicted damping has stalled after this many consecutive steps
+// damped below kShortStep: near a singular Jacobian the prediction can
+// keep the steps at a few thousandths for the whole budget (the orbit
+// transfer from a 6-point guess by the five-stage formula: 60 iterations,
+// not converged), where halving on failure and doubling per iteration
+// lengthens them again; the solve goes on by that rule (22 iterations).
+constexpr double kShortStep = 0.05;
+constexpr int kStalledSteps = 3;
 
 // The convergence test's norm (NewtonOptions::tolerance).
 double scaled_norm(const Eigen::VectorXd& d, const Eigen::VectorXd& z) {
@@ -90,6 +98,8 @@ NewtonSummary solve_newton(NewtonSystem& system, Eigen::VectorXd& z, const Newto
   // damping (none after a full step's chord steps).
   bool have_last = false;
   double last_norm = 0.0, last_damping = 1.0;
+  int short_steps = 0;     // consecutive accepted steps damped below kShortStep
+  bool predicting = true;  // false once the prediction has stalled
   Eigen::VectorXd last_bar;
   for (int it = 0; it < options.max_iterations; ++it) {
     s.iterations = it + 1;
@@ -158,9 +168,11 @@ NewtonSummary solve_newton(NewtonSystem& system, Eigen::VectorXd& z, const Newto
     // then each trial accepted by the restricted monotonicity test
     // |Δ̄| ≤ (1 − λ/4) |Δ|, corrected to min(λ/2, μ') when it fails and
     // raised to min(1, μ') (tried once) when μ' shows a step four times
-    // longer safe. The test and the estimates in the RMS norm.
+    // longer safe. The test and the estimates in the RMS norm. Once the
+    // prediction stalls (kStalledSteps), halved on failure and doubled per
+    // iteration instead.
     const double rms_dz = rms_norm(dz, z);
-    if (have_last) {
+    if (have_last && predicting) {
       const double deviation = rms_norm(last_bar - dz, z) * rms_dz;
       damping = deviation > 0.0 ? std::min(1.0, last_norm * rms_norm(last_bar, z) / deviation * last_damping) : 1.0;
       damping = std::max(damping, options.min_damping);
@@ -179,7 +191,7 @@ NewtonSummary solve_newton(NewtonSystem& system, Eigen::VectorXd& z, const Newto
         simplified = lu.solve(-F_trial);
         const double norm_bar = scaled_norm(simplified, z);
         if (rms_norm(simplified, z) <= (1.0 - damping / 4.0) * rms_dz || norm_bar <= options.tolerance) {
-          if (damping < 1.0 && !reduced && accepted_damping == 0.0) {
+          if (predicting && damping < 1.0 && !reduced && accepted_damping == 0.0) {
             const double raised = std::min(1.0, damping_estimate(dz, simplified, damping, z));
             if (raised >= 4.0 * damping) {
               accepted_damping = damping;
@@ -187,6 +199,8 @@ NewtonSummary solve_newton(NewtonSystem& system, Eigen::VectorXd& z, const Newto
               continue;
             }
           }
+          short_steps = damping < kShortStep ? short_steps + 1 : 0;
+          if (short_steps >= kStalledSteps) predicting = false;
           have_last = true;
           last_norm = rms_dz;
           last_damping = damping;
@@ -236,7 +250,7 @@ NewtonSummary solve_newton(NewtonSystem& system, Eigen::VectorXd& z, const Newto
         continue;
       }
       reduced = true;
-      damping = evaluated ? std::min(0.5 * damping, damping_estimate(dz, simplified, damping, z)) : 0.5 * damping;
+      damping = evaluated && predicting ? std::min(0.5 * damping, damping_estimate(dz, simplified, damping, z)) : 0.5 * damping;
     }
     if (!accepted) {
       s.status = Status::kLineSearchFailure;

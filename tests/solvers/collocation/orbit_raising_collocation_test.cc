@@ -37,3 +37,22 @@ TEST_CASE("Bryson-Ho orbit transfer by collocation from a constant-costate guess
   const int most = scheme == CollocationScheme::kHermiteSimpson ? 9 : scheme == CollocationScheme::kLobatto4 ? 8 : 6;
   CHECK(result.summary.newton_iterations <= most);
 }
+
+// From a 6-point guess the five-stage formula's first mesh has 5 intervals,
+// and Newton's predicted damping stalls at steps of a few thousandths near a
+// singular Jacobian (60 iterations, not converged, without the fallback):
+// the solve goes on by halving and doubling (newton.cc, kStalledSteps) and
+// reaches the same answer.
+TEST_CASE("orbit transfer by five-stage collocation from a 6-point guess: the stalled damping recovers") {
+  const OcpProblem ocp = orbit_raising::make_problem();
+  IndirectMpbvp bvp(ocp);
+  CollocationOptions options;
+  options.residual_tolerance = 1e-8;
+  options.scheme = CollocationScheme::kLobatto5;
+  const CollocationResult result = solve_collocation(bvp, testing::orbit_cold_guess(bvp, {}, 6), options);
+  INFO(result.summary.full_report());
+  REQUIRE(result.summary.status == Status::kConverged);
+  const auto& y = result.solution.phases[0].y;
+  CHECK(y(0, y.cols() - 1) == Approx(1.52527770065).margin(1e-9));
+  CHECK(result.summary.newton_iterations <= 22);
+}
