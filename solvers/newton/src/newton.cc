@@ -182,19 +182,30 @@ NewtonSummary solve_newton(NewtonSystem& system, Eigen::VectorXd& z, const Newto
     bool accepted = false;
     bool reduced = false;            // a trial of this iteration failed
     double accepted_damping = 0.0;   // passed the test before a raised trial
+    Eigen::VectorXd kept_F, kept_simplified;  // its residual and simplified correction
+    bool restore = false;                      // back to that trial
     while (damping >= options.min_damping) {
       const Eigen::VectorXd z_trial = z + damping * dz;
-      ++s.residual_evaluations;
       Eigen::VectorXd simplified;
-      const bool evaluated = system.residual(z_trial, F_trial, &error) && F_trial.allFinite();
+      bool evaluated = true;
+      if (restore) {
+        F_trial.swap(kept_F);
+        simplified.swap(kept_simplified);
+        restore = false;
+      } else {
+        ++s.residual_evaluations;
+        evaluated = system.residual(z_trial, F_trial, &error) && F_trial.allFinite();
+        if (evaluated) simplified = lu.solve(-F_trial);
+      }
       if (evaluated) {
-        simplified = lu.solve(-F_trial);
         const double norm_bar = scaled_norm(simplified, z);
         if (rms_norm(simplified, z) <= (1.0 - damping / 4.0) * rms_dz || norm_bar <= options.tolerance) {
           if (predicting && damping < 1.0 && !reduced && accepted_damping == 0.0) {
             const double raised = std::min(1.0, damping_estimate(dz, simplified, damping, z));
             if (raised >= 4.0 * damping) {
               accepted_damping = damping;
+              kept_F = F_trial;
+              kept_simplified = simplified;
               damping = raised;
               continue;
             }
@@ -247,6 +258,7 @@ NewtonSummary solve_newton(NewtonSystem& system, Eigen::VectorXd& z, const Newto
       if (accepted_damping > 0.0) {  // the raised trial failed: back to the one that passed
         damping = accepted_damping;
         reduced = true;
+        restore = true;
         continue;
       }
       reduced = true;
