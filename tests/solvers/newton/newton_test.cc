@@ -1,6 +1,7 @@
 // Damped Newton on small systems: quadratic convergence, the simplified-
 // correction convergence test, and clear statuses for bad input.
 #include <cmath>
+#include <functional>
 
 #include <catch2/catch.hpp>
 
@@ -12,15 +13,16 @@ using namespace libopt;
 
 namespace {
 
-// F_i(z) = z_i³ + z_i − c_i − 0.1 z_{i−1}: a coupled, mildly nonlinear chain.
+// F_i(z) = g_i(z_i) + k z_{i−1} (no coupling in F_0): a chain whose
+// Jacobian is lower bidiagonal, g_i and its derivative given.
 class Chain final : public NewtonSystem {
  public:
-  explicit Chain(int n) : c_(Eigen::VectorXd::LinSpaced(n, 1.0, 3.0)) {}
-  int size() const override { return static_cast<int>(c_.size()); }
+  using Term = std::function<double(int, double)>;
+  Chain(int n, Term g, Term dg, double k) : n_(n), g_(std::move(g)), dg_(std::move(dg)), k_(k) {}
+  int size() const override { return n_; }
   bool residual(const Eigen::VectorXd& z, Eigen::VectorXd& F, std::string*) override {
-    F.resize(size());
-    for (int i = 0; i < size(); ++i)
-      F(i) = z(i) * z(i) * z(i) + z(i) - c_(i) - (i > 0 ? 0.1 * z(i - 1) : 0.0);
+    F.resize(n_);
+    for (int i = 0; i < n_; ++i) F(i) = g_(i, z(i)) + (i > 0 ? k_ * z(i - 1) : 0.0);
     ++residuals;
     return true;
   }
@@ -28,25 +30,47 @@ class Chain final : public NewtonSystem {
                 std::string* e) override {
     residual(z, F, e);
     std::vector<Eigen::Triplet<double>> t;
-    for (int i = 0; i < size(); ++i) {
-      t.emplace_back(i, i, 3.0 * z(i) * z(i) + 1.0);
-      if (i > 0) t.emplace_back(i, i - 1, -0.1);
+    for (int i = 0; i < n_; ++i) {
+      t.emplace_back(i, i, dg_(i, z(i)));
+      if (i > 0) t.emplace_back(i, i - 1, k_);
     }
-    J.resize(size(), size());
+    J.resize(n_, n_);
     J.setFromTriplets(t.begin(), t.end());
     return true;
   }
   int residuals = 0;
 
  private:
-  Eigen::VectorXd c_;
+  int n_;
+  Term g_, dg_;
+  double k_;
 };
+
+// F_i(z) = z_i³ + z_i − c_i − 0.1 z_{i−1}, c from 1 to 3: coupled, mildly
+// nonlinear.
+Chain cubic_chain(int n) {
+  const Eigen::VectorXd c = Eigen::VectorXd::LinSpaced(n, 1.0, 3.0);
+  return Chain(
+      n, [c](int i, double z) { return z * z * z + z - c(i); }, [](int, double z) { return 3.0 * z * z + 1.0; },
+      -0.1);
+}
+
+// F_i(z) = atan(z_i − a_i) + 0.05 (z_i − z_{i−1}), a from 0 to 1: from
+// z = 10 the full Newton step overshoots to about −150 (atan's slope is
+// 1/101 there), so the iteration must be damped far from the root and
+// take full steps near it.
+Chain arctangent_chain(int n) {
+  const Eigen::VectorXd a = Eigen::VectorXd::LinSpaced(n, 0.0, 1.0);
+  return Chain(
+      n, [a](int i, double z) { return std::atan(z - a(i)) + (i > 0 ? 0.05 * z : 0.0); },
+      [a](int i, double z) { return 1.0 / (1.0 + (z - a(i)) * (z - a(i))) + (i > 0 ? 0.05 : 0.0); }, -0.05);
+}
 
 }  // namespace
 
 TEST_CASE("newton: converges to the root with both linear solvers") {
   for (SparseLuBackend backend : {SparseLuBackend::kUmfpack, SparseLuBackend::kKlu}) {
-    Chain chain(20);
+    Chain chain = cubic_chain(20);
     Eigen::VectorXd z = Eigen::VectorXd::Constant(20, 3.0);
     NewtonOptions o;
     o.linear_solver = backend;
@@ -78,7 +102,7 @@ TEST_CASE("newton: converges to the root with both linear solvers") {
 }
 
 TEST_CASE("newton: a wrong-sized or NaN start is refused with a status") {
-  Chain chain(4);
+  Chain chain = cubic_chain(4);
   Eigen::VectorXd z = Eigen::VectorXd::Zero(3);
   CHECK(solve_newton(chain, z, {}).status == Status::kInvalidInput);
   z = Eigen::VectorXd::Constant(4, NAN);
@@ -86,7 +110,7 @@ TEST_CASE("newton: a wrong-sized or NaN start is refused with a status") {
 }
 
 TEST_CASE("newton: without the final residual the same root costs one evaluation less") {
-  Chain with(20), without(20);
+  Chain with = cubic_chain(20), without = cubic_chain(20);
   Eigen::VectorXd a = Eigen::VectorXd::Constant(20, 3.0), b = a;
   NewtonOptions o;
   const NewtonSummary sa = solve_newton(with, a, o);
@@ -103,43 +127,8 @@ TEST_CASE("newton: without the final residual the same root costs one evaluation
   CHECK(sb.residual_norm < 1e-6);
 }
 
-namespace {
-
-// F_i(z) = atan(z_i − a_i) + 0.05 (z_i − z_{i−1}): from z = 10 the full
-// Newton step overshoots to about −150 (atan's slope is 1/101 there), so
-// the iteration must be damped far from the root and take full steps near
-// it.
-class Arctangents final : public NewtonSystem {
- public:
-  explicit Arctangents(int n) : a_(Eigen::VectorXd::LinSpaced(n, 0.0, 1.0)) {}
-  int size() const override { return static_cast<int>(a_.size()); }
-  bool residual(const Eigen::VectorXd& z, Eigen::VectorXd& F, std::string*) override {
-    F.resize(size());
-    for (int i = 0; i < size(); ++i) F(i) = std::atan(z(i) - a_(i)) + 0.05 * (i > 0 ? z(i) - z(i - 1) : 0.0);
-    return true;
-  }
-  bool jacobian(const Eigen::VectorXd& z, Eigen::VectorXd& F, Eigen::SparseMatrix<double>& J,
-                std::string* e) override {
-    residual(z, F, e);
-    std::vector<Eigen::Triplet<double>> t;
-    for (int i = 0; i < size(); ++i) {
-      const double d = z(i) - a_(i);
-      t.emplace_back(i, i, 1.0 / (1.0 + d * d) + (i > 0 ? 0.05 : 0.0));
-      if (i > 0) t.emplace_back(i, i - 1, -0.05);
-    }
-    J.resize(size(), size());
-    J.setFromTriplets(t.begin(), t.end());
-    return true;
-  }
-
- private:
-  Eigen::VectorXd a_;
-};
-
-}  // namespace
-
 TEST_CASE("newton: a step that overshoots far is damped, and full steps resume near the root") {
-  Arctangents system(10);
+  Chain system = arctangent_chain(10);
   Eigen::VectorXd z = Eigen::VectorXd::Constant(10, 10.0);
   const NewtonSummary s = solve_newton(system, z, {});
   INFO(s.message);
