@@ -180,7 +180,7 @@ NewtonSummary solve_newton(NewtonSystem& system, Eigen::VectorXd& z, const Newto
       damping = std::min(1.0, 2.0 * damping);
     }
     bool accepted = false;
-    bool reduced = false;            // a trial of this iteration failed
+    bool may_raise = true;           // no trial of this iteration failed or was raised
     double accepted_damping = 0.0;   // passed the test before a raised trial
     Eigen::VectorXd kept_F, kept_simplified;  // its residual and simplified correction
     bool restore = false;                      // back to that trial
@@ -200,13 +200,14 @@ NewtonSummary solve_newton(NewtonSystem& system, Eigen::VectorXd& z, const Newto
       if (evaluated) {
         const double norm_bar = scaled_norm(simplified, z);
         if (rms_norm(simplified, z) <= (1.0 - damping / 4.0) * rms_dz || norm_bar <= options.tolerance) {
-          if (predicting && damping < 1.0 && !reduced && accepted_damping == 0.0) {
+          if (predicting && damping < 1.0 && may_raise) {
             const double raised = std::min(1.0, damping_estimate(dz, simplified, damping, z));
             if (raised >= 4.0 * damping) {
               accepted_damping = damping;
               kept_F = F_trial;
               kept_simplified = simplified;
               damping = raised;
+              may_raise = false;
               continue;
             }
           }
@@ -257,11 +258,11 @@ NewtonSummary solve_newton(NewtonSystem& system, Eigen::VectorXd& z, const Newto
       }
       if (accepted_damping > 0.0) {  // the raised trial failed: back to the one that passed
         damping = accepted_damping;
-        reduced = true;
+        accepted_damping = 0.0;
         restore = true;
         continue;
       }
-      reduced = true;
+      may_raise = false;
       damping = evaluated && predicting ? std::min(0.5 * damping, damping_estimate(dz, simplified, damping, z)) : 0.5 * damping;
     }
     if (!accepted) {
