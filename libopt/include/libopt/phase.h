@@ -225,8 +225,9 @@ void with_ad_type(int nv, F&& f) {
     }
     // A second-order scalar holds 1 + n + n(n+1)/2 numbers: 28 in the
     // 6-slot class against 45 in the 8-slot one, for the small phases
-    // (e.g. the planar ascent's 5 states and 1 control, the orbit
-    // transfer's 4 and 1).
+    // (the orbit transfer: 4 states, 1 control and time; the planar
+    // ascent's 7 variables stay in the 8-slot class, where a 7-slot one
+    // saved 8 % of its Hessian block only, benchmarks/README.md).
     if (nv <= 6) {
       f(AdFixed2<6>());
       return;

@@ -35,7 +35,7 @@ class KluLu {
   int factorize(const Eigen::SparseMatrix<double>& a) {
     if (!symbolic_ || !same_pattern(a)) analyze(a);
     if (!symbolic_) return -1;
-    double* ax = const_cast<double*>(a.valuePtr());
+    double* ax = const_cast<double*>(a.valuePtr());  // KLU's API is not const; it only reads
     if (numeric_ && klu_refactor(ap_.data(), ai_.data(), ax, symbolic_, numeric_, &common_) &&
         klu_rgrowth(ap_.data(), ai_.data(), ax, symbolic_, numeric_, &common_) &&
         common_.rgrowth >= kGrowthRatio * pivoted_rgrowth_ && klu_rcond(symbolic_, numeric_, &common_) &&
