@@ -138,12 +138,7 @@ libopt::SolveResult solve_requested(const OcpProblem& problem, const SolveOption
   // starts, which converge in tens of iterations unless the orbit is out
   // of reach; a cold start may need thousands.
   if (!warm) s.direct.max_iterations = std::max(o.direct_max_iterations, DirectOptions{}.max_iterations);
-  // Ipopt's adaptive barrier rule is chaotic on cold starts of this
-  // problem (28 to 494 iterations for orbits 5 to 40 km apart): the
-  // monotone rule after 40 iterations (DirectOptions,
-  // barrier_restart_iterations; docs/sweep.md). Not under a q cap, where it
-  // was measured on the planar ascent to end at a worse local optimum.
-  if (!warm && !(o.problem.max_dynamic_pressure_pa > 0)) s.direct.barrier_restart_iterations = 40;
+  if (!warm) restart_slow_cold_start(o, &s);
   const bool indirect = o.method == "collocation" || o.method == "shooting";
   if (indirect) s.method = guess.has_costates() ? SolveMethod::kCollocation : SolveMethod::kDirectThenCollocation;
   libopt::SolveResult r = libopt::solve(problem, s, &guess);

@@ -71,6 +71,10 @@ libopt::SolveOptions solve_options(const SolveOptions& o) {
   return s;
 }
 
+void restart_slow_cold_start(const SolveOptions& o, libopt::SolveOptions* s) {
+  if (!(o.problem.max_dynamic_pressure_pa > 0)) s->direct.barrier_restart_iterations = 40;
+}
+
 // The strategy's steps in words.
 std::string strategy_of(const libopt::SolveResult& r) {
   std::string s;
@@ -346,13 +350,7 @@ AscentResult solve_as_requested(const Configuration& c, const SolveOptions& o, A
   }
   const OcpProblem problem = vls::make_problem(c, o.problem);
   libopt::SolveOptions s = solve_options(o);
-  // From the cold start Ipopt's adaptive barrier rule can wander: vls-4stage
-  // by the direct path took 240 iterations (20 s), against 59 (0.8 s) with
-  // a restart under the monotone rule after 40 (DirectOptions,
-  // barrier_restart_iterations; docs/vls-ascent.md). Not under a q cap, where
-  // the restart ended at a worse local optimum (45 kPa: t_f 330.517 s
-  // against 330.508 s).
-  if (!(o.problem.max_dynamic_pressure_pa > 0)) s.direct.barrier_restart_iterations = 40;
+  restart_slow_cold_start(o, &s);  // from the cold start below
   const Guess guess = vls::cold_start_guess(c, problem, o.guess_nodes);
   libopt::SolveResult r = libopt::solve(problem, s, &guess);
   count(r, &result);

@@ -15,4 +15,14 @@ namespace vls_ascent {
 libopt::SolveOptions solve_options(const SolveOptions& options);
 std::string strategy_of(const libopt::SolveResult& result);
 
+// For a cold start without a dynamic-pressure cap: the first direct mesh
+// restarted under Ipopt's monotone barrier rule after 40 adaptive
+// iterations (DirectOptions::barrier_restart_iterations). The adaptive
+// rule is chaotic on these cold starts: planar vls-4stage took 240
+// iterations (20 s) against 59 (0.8 s) with the restart, the 3-D one 28 to
+// 494 for orbits 5 to 40 km apart (docs/vls-ascent.md, docs/sweep.md).
+// Not under a cap, where the restart ended at a worse local optimum
+// (45 kPa: t_f 330.517 s against 330.508 s).
+void restart_slow_cold_start(const SolveOptions& options, libopt::SolveOptions* solve);
+
 }  // namespace vls_ascent

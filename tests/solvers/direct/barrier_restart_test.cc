@@ -35,8 +35,9 @@ TEST_CASE("direct: a first mesh over the restart cap is solved again with the mo
   INFO(restarted.summary.full_report());
   REQUIRE(restarted.status == Status::kConverged);
   CHECK(restarted.summary.barrier_restarts == 1);
-  // The 5 capped iterations are counted with the rest.
+  // The 5 capped iterations are counted with the rest (measured: 5 + 25).
   CHECK(restarted.summary.iterations > 5);
+  CHECK(restarted.summary.iterations <= 30);
   CHECK(final_radius(restarted) == Approx(final_radius(plain)).epsilon(1e-7));
   CHECK(restarted.summary.full_report().find("barrier restarts:     1") != std::string::npos);
 

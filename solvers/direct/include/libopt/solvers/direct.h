@@ -115,8 +115,7 @@ struct DirectOptions {
   // (vls_ascent's 3-D cold starts use 40: docs/sweep.md). Ignored when
   // ipopt_string_options sets mu_strategy or ipopt_integer_options sets
   // max_iter (the caller's rule, or a budget that would override the
-  // cap). Counted in
-  // DirectSummary::barrier_restarts.
+  // cap). Counted in DirectSummary::barrier_restarts.
   int barrier_restart_iterations = 0;
   // Threads evaluating the points of the transcription (their functions,
   // first and second derivatives) in Ipopt's callbacks: the caller and
