@@ -13,7 +13,7 @@ Eigen::VectorXd stage_points(const LobattoTableau& tableau, const Eigen::VectorX
 }
 
 StageSystem::StageSystem(const Mpbvp& problem, const LobattoTableau& tableau, std::vector<Eigen::VectorXd> meshes)
-    : problem_(problem), tableau_(tableau), meshes_(std::move(meshes)), pattern_(0) {
+    : problem_(problem), tableau_(tableau), meshes_(std::move(meshes)) {
   const int s = tableau_.stages();
   int off = 0, rows = 0;
   for (int k = 0; k < problem.num_phases(); ++k) {
@@ -28,28 +28,35 @@ StageSystem::StageSystem(const Mpbvp& problem, const LobattoTableau& tableau, st
   boundary_offset_ = rows;
   layout_ = lay_out(problem, points_);
   // The Jacobian's blocks, in the order evaluate() fills them.
-  pattern_ = BlockPattern(size_);
-  const int np = problem.num_parameters();
+  structure_ = BlockSparseMatrix(size_);
+  const int np = problem.num_parameters(), nb = problem.num_boundary_conditions();
+  {
+    size_t blocks = 0, values = 0;
+    for (int k = 0; k < problem.num_phases(); ++k) {
+      const size_t d = problem.dimension(k), intervals = meshes_[k].size() - 1;
+      blocks += intervals * (s - 1) * (s + (np > 0)) + 2;
+      values += intervals * (s - 1) * d * (s * d + np) + 2 * nb * d;
+    }
+    structure_.reserve(blocks + 1, values + static_cast<size_t>(nb) * np);
+  }
   int row = 0;
   for (int k = 0; k < problem.num_phases(); ++k) {
     const int d = problem.dimension(k);
     for (Eigen::Index i = 0; i + 1 < meshes_[k].size(); ++i) {
       const int first = static_cast<int>(i) * (s - 1);
       for (int j = 1; j < s; ++j) {
-        for (int l = 0; l < s; ++l) pattern_.add(row + (j - 1) * d, offset_[k] + d * (first + l), d, d);
-        if (np > 0) pattern_.add(row + (j - 1) * d, p_offset_, d, np);
+        for (int l = 0; l < s; ++l) structure_.add_block(row + (j - 1) * d, offset_[k] + d * (first + l), d, d);
+        if (np > 0) structure_.add_block(row + (j - 1) * d, p_offset_, d, np);
       }
       row += (s - 1) * d;
     }
   }
-  const int nb = problem.num_boundary_conditions();
   for (int k = 0; k < problem.num_phases(); ++k) {
     const int d = problem.dimension(k);
-    pattern_.add(row, offset_[k], nb, d);
-    pattern_.add(row, offset_[k] + d * static_cast<int>(points_[k].size() - 1), nb, d);
+    structure_.add_block(row, offset_[k], nb, d);
+    structure_.add_block(row, offset_[k] + d * static_cast<int>(points_[k].size() - 1), nb, d);
   }
-  if (np > 0) pattern_.add(row, p_offset_, nb, np);
-  pattern_.finalize();
+  if (np > 0) structure_.add_block(row, p_offset_, nb, np);
 }
 
 Eigen::VectorXd StageSystem::pack(const MpbvpSolution& s) const { return collocation::pack(problem_, layout_, s); }
@@ -62,7 +69,18 @@ bool StageSystem::residual(const Eigen::VectorXd& z, Eigen::VectorXd& R, std::st
 
 bool StageSystem::jacobian(const Eigen::VectorXd& z, Eigen::VectorXd& R, Eigen::SparseMatrix<double>& J,
                            std::string* error) {
-  pattern_.clear_values(J);
+  BlockSparseMatrix blocks;
+  if (!block_jacobian(z, R, blocks, error)) return false;
+  J = blocks.to_sparse();
+  return true;
+}
+
+bool StageSystem::block_jacobian(const Eigen::VectorXd& z, Eigen::VectorXd& R, BlockSparseMatrix& J,
+                                 std::string* error) {
+  if (J.same_structure(structure_))
+    J.set_zero();
+  else
+    J = structure_;
   return evaluate(z, R, &J, error);
 }
 
@@ -81,12 +99,19 @@ void StageSystem::polynomial(int k, Eigen::Index i, double theta, const Eigen::V
   if (du) *du = slopes * tableau_.basis(theta);
 }
 
-bool StageSystem::evaluate(const Eigen::VectorXd& z, Eigen::VectorXd& R, Eigen::SparseMatrix<double>* J,
+bool StageSystem::evaluate(const Eigen::VectorXd& z, Eigen::VectorXd& R, BlockSparseMatrix* J,
                            std::string* error) {
   const bool jac = J != nullptr;
   int block_id = 0;  // the blocks in the constructor's order
+  // A block the problem leaves empty (no dependence) stays zero.
   auto put = [&](const Eigen::MatrixXd& block) {
-    if (pattern_.add_to(*J, block_id++, block)) return true;
+    const int id = block_id++;
+    if (block.size() == 0) return true;
+    Eigen::Map<Eigen::MatrixXd> to = J->block(id);
+    if (block.rows() == to.rows() && block.cols() == to.cols()) {
+      to = block;
+      return true;
+    }
     if (error) *error = "a Jacobian block of the problem has the wrong shape";
     return false;
   };

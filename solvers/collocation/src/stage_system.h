@@ -13,7 +13,6 @@
 
 #include "libopt/mpbvp.h"
 #include "libopt/solvers/newton.h"
-#include "block_pattern.h"
 #include "lobatto.h"
 #include "point_values.h"
 
@@ -33,6 +32,11 @@ class StageSystem final : public NewtonSystem {
   // Each interval's interior stages with their stage equations: Newton
   // condenses them, so the sparse LU sees only the nodes and P.
   std::vector<LocalBlock> local_blocks() const override;
+  // The Jacobian as its d × d blocks (one per stage equation and point of
+  // an interval, the parameter and boundary blocks beside them), in
+  // place: Newton's condensation copies them block by block.
+  bool block_jacobian(const Eigen::VectorXd& z, Eigen::VectorXd& R, BlockSparseMatrix& J,
+                      std::string* error) override;
   std::string equation_name(int i) const override;
   std::string unknown_name(int i) const override;
 
@@ -51,8 +55,8 @@ class StageSystem final : public NewtonSystem {
   int rhs_evaluations() const { return rhs_evaluations_; }
 
  private:
-  // R, and when J is set (holding the pattern, values zero) its values.
-  bool evaluate(const Eigen::VectorXd& z, Eigen::VectorXd& R, Eigen::SparseMatrix<double>* J, std::string* error);
+  // R, and when J is set (holding the structure, values zero) its values.
+  bool evaluate(const Eigen::VectorXd& z, Eigen::VectorXd& R, BlockSparseMatrix* J, std::string* error);
   const Mpbvp& problem_;
   const LobattoTableau& tableau_;
   std::vector<Eigen::VectorXd> meshes_, points_;
@@ -60,7 +64,7 @@ class StageSystem final : public NewtonSystem {
   PointLayout layout_;       // the same, for the shared point helpers
   int p_offset_ = 0, boundary_offset_ = 0, size_ = 0;
   int rhs_evaluations_ = 0;
-  BlockPattern pattern_;
+  BlockSparseMatrix structure_;  // the Jacobian's blocks, values zero
 };
 
 }  // namespace libopt::collocation

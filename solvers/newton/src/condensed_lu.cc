@@ -14,14 +14,9 @@ struct CondensedLu::Impl {
   std::vector<int> col_block, row_block;      // block of an unknown / equation (−1: coupled)
   std::vector<int> reduced_col, reduced_row;  // condensed index of a coupled unknown / equation
   std::vector<int> coupled_col, coupled_row;  // their inverses
-  // Where each stored entry of A goes (in A's compressed order, fixed by
-  // analyze): kind 0 into S's values, 1 into its block's A_ll, 2 into A_lg,
-  // 3 into A_gl; dest the index inside that array.
-  std::vector<unsigned char> kind;
-  std::vector<int> dest;
   // Per block: the coupled columns its equations touch and the coupled rows
-  // its unknowns appear in (condensed indices), the dense pieces, and where
-  // −A_gl A_ll⁻¹ A_lg lands in S's values.
+  // its unknowns appear in (condensed indices, sorted), the dense pieces,
+  // and where −A_gl A_ll⁻¹ A_lg lands in S's values.
   struct Piece {
     std::vector<int> cols, rows, slots;
     // The update −A_gl A_ll⁻¹ A_lg through whichever side has fewer
@@ -34,11 +29,31 @@ struct CondensedLu::Impl {
     Eigen::PartialPivLU<Eigen::MatrixXd> lu;
   };
   std::vector<Piece> pieces;
+  // Where a matrix block goes: S, its local block's A_ll, A_lg (local rows,
+  // coupled columns) or A_gl (coupled rows, local columns); per column of
+  // it, the offset of its first row in that array (its rows are
+  // consecutive there too: one contiguous copy per column).
+  enum Target : unsigned char { kNone, kS, kLocal, kLocalCoupled, kCoupledLocal };
+  struct Destination {
+    Target target = kNone;
+    int piece = -1;
+    int first = 0;  // into column_offset
+  };
+  std::vector<Destination> destination;  // per matrix block
+  std::vector<int> column_offset;        // per matrix block column
+  std::vector<BlockSparseMatrix::Block> analysed;  // the structure analysed
   Eigen::SparseMatrix<double> S;  // pattern fixed by analyze, values refilled
-  int nnz = -1;                   // A's stored entries at analyze
   bool valid = false;             // analyze succeeded (else message_ says why)
   SparseLu sparse;
   explicit Impl(SparseLuBackend backend) : sparse(backend) {}
+  bool same_structure(const BlockSparseMatrix& a) const {
+    if (a.size() != n || a.blocks().size() != analysed.size()) return false;
+    for (size_t k = 0; k < analysed.size(); ++k) {
+      const BlockSparseMatrix::Block &x = analysed[k], &y = a.blocks()[k];
+      if (x.row != y.row || x.col != y.col || x.rows != y.rows || x.cols != y.cols) return false;
+    }
+    return true;
+  }
 };
 
 CondensedLu::CondensedLu(std::vector<LocalBlock> blocks, SparseLuBackend backend)
@@ -48,15 +63,24 @@ CondensedLu::CondensedLu(std::vector<LocalBlock> blocks, SparseLuBackend backend
 
 CondensedLu::~CondensedLu() = default;
 
-void CondensedLu::analyze(const Eigen::SparseMatrix<double>& a) {
+namespace {
+
+void sort_unique(std::vector<int>& v) {
+  std::sort(v.begin(), v.end());
+  v.erase(std::unique(v.begin(), v.end()), v.end());
+}
+
+int position(const std::vector<int>& sorted, int value) {
+  return static_cast<int>(std::lower_bound(sorted.begin(), sorted.end(), value) - sorted.begin());
+}
+
+}  // namespace
+
+void CondensedLu::analyze(const BlockSparseMatrix& a) {
   Impl& d = *impl_;
   d.valid = false;
-  d.n = static_cast<int>(a.rows());
-  d.nnz = static_cast<int>(a.nonZeros());
-  if (a.cols() != a.rows()) {
-    message_ = "the matrix is not square";
-    return;
-  }
+  d.n = a.size();
+  d.analysed = a.blocks();
   d.col_block.assign(d.n, -1);
   d.row_block.assign(d.n, -1);
   for (int b = 0; b < static_cast<int>(d.blocks.size()); ++b) {
@@ -96,107 +120,122 @@ void CondensedLu::analyze(const Eigen::SparseMatrix<double>& a) {
   }
   d.m = static_cast<int>(d.coupled_col.size());
   d.pieces.assign(d.blocks.size(), {});
-  d.kind.assign(d.nnz, 0);
-  d.dest.assign(d.nnz, -1);
-  // First pass, in A's column order: each block's coupled columns (they
-  // come in increasing order: no sort, no search) and its coupled rows;
-  // the destinations inside a block (A_ll) and in A_lg, which only need
-  // the column's place in the block's list, its last entry.
-  std::vector<int> last_column(d.blocks.size(), -1), row_mark(d.n, -1);
-  for (int c = 0; c < d.n; ++c) {
-    const int cb = d.col_block[c];
-    for (int e = a.outerIndexPtr()[c]; e < a.outerIndexPtr()[c + 1]; ++e) {
-      const int r = a.innerIndexPtr()[e];
-      const int rb = d.row_block[r];
-      if (rb >= 0 && cb >= 0) {
-        if (rb != cb) continue;  // kind stays 0 with dest −1: reported by factorize
-        const int s = d.blocks[rb].size;
-        d.kind[e] = 1;
-        d.dest[e] = (r - d.blocks[rb].first_equation) + s * (c - d.blocks[cb].first_unknown);
-      } else if (rb >= 0) {
-        std::vector<int>& cols = d.pieces[rb].cols;
-        if (last_column[rb] != c) {
-          last_column[rb] = c;
-          cols.push_back(d.reduced_col[c]);
-        }
-        d.kind[e] = 2;
-        d.dest[e] = (r - d.blocks[rb].first_equation) + d.blocks[rb].size * static_cast<int>(cols.size() - 1);
-      } else if (cb >= 0 && row_mark[r] != cb) {
-        // A block's columns are consecutive: the mark drops repeats (rows
-        // come unsorted from several columns: sorted below).
-        row_mark[r] = cb;
-        d.pieces[cb].rows.push_back(d.reduced_row[r]);
-      }
+  // Each matrix block lies in one local block's equations or in coupled
+  // ones, and in one local block's unknowns or in coupled ones.
+  const std::vector<BlockSparseMatrix::Block>& mb = a.blocks();
+  d.destination.assign(mb.size(), {});
+  auto uniform = [](const std::vector<int>& owner, int first, int count) {
+    for (int i = 1; i < count; ++i)
+      if (owner[first + i] != owner[first]) return false;
+    return true;
+  };
+  for (size_t k = 0; k < mb.size(); ++k) {
+    const BlockSparseMatrix::Block& b = mb[k];
+    if (b.rows == 0 || b.cols == 0) continue;
+    const std::string name = "matrix block " + std::to_string(k);
+    if (b.rows < 0 || b.cols < 0 || b.row < 0 || b.col < 0 || b.row > d.n - b.rows || b.col > d.n - b.cols) {
+      message_ = name + " lies outside the " + std::to_string(d.n) + " unknowns";
+      return;
     }
+    if (!uniform(d.row_block, b.row, b.rows) || !uniform(d.col_block, b.col, b.cols)) {
+      message_ = name + " straddles the edge of a local block (split it there)";
+      return;
+    }
+    const int rb = d.row_block[b.row], cb = d.col_block[b.col];
+    if (rb >= 0 && cb >= 0 && rb != cb) {
+      message_ = "an eliminated unknown appears in another block's equations (" + name + ")";
+      return;
+    }
+    if (rb >= 0 && cb < 0)
+      for (int j = 0; j < b.cols; ++j) d.pieces[rb].cols.push_back(d.reduced_col[b.col + j]);
+    if (rb < 0 && cb >= 0)
+      for (int i = 0; i < b.rows; ++i) d.pieces[cb].rows.push_back(d.reduced_row[b.row + i]);
   }
-  for (Impl::Piece& p : d.pieces)
-    if (!std::is_sorted(p.rows.begin(), p.rows.end())) std::sort(p.rows.begin(), p.rows.end());
-  // S's pattern, column by column: the coupled rows of A's column and the
-  // rows of every block whose equations touch that column (a marker drops
-  // repeats; each column is then sorted). Counting, not a sort of all
-  // (column, row) pairs: on fine meshes those are 10⁵ and more.
-  std::vector<int> touch_outer(d.m + 1, 0);
+  for (Impl::Piece& p : d.pieces) {
+    sort_unique(p.cols);
+    sort_unique(p.rows);
+  }
+  // S's pattern, column by column: the rows of the coupled blocks in that
+  // column and of every local block whose equations touch it (its Schur
+  // update), gathered by counting, then sorted and made distinct.
+  std::vector<int> count(d.m + 1, 0);
+  for (const BlockSparseMatrix::Block& b : mb)
+    if (b.rows > 0 && b.cols > 0 && d.row_block[b.row] < 0 && d.col_block[b.col] < 0)
+      for (int j = 0; j < b.cols; ++j) count[d.reduced_col[b.col + j] + 1] += b.rows;
   for (const Impl::Piece& p : d.pieces)
-    for (int c : p.cols) ++touch_outer[c + 1];
-  for (int c = 0; c < d.m; ++c) touch_outer[c + 1] += touch_outer[c];
-  std::vector<int> touch(touch_outer[d.m]), fill(touch_outer.begin(), touch_outer.end() - 1);
-  for (int b = 0; b < static_cast<int>(d.pieces.size()); ++b)
-    for (int c : d.pieces[b].cols) touch[fill[c]++] = b;
-  std::vector<int> outer(d.m + 1, 0), inner, mark(d.m, -1);
-  inner.reserve(static_cast<size_t>(d.nnz));
-  for (int cc = 0; cc < d.m; ++cc) {
-    const size_t start = inner.size();
-    auto keep = [&](int r) {
-      if (mark[r] == cc) return;
-      mark[r] = cc;
-      inner.push_back(r);
-    };
-    for (Eigen::SparseMatrix<double>::InnerIterator it(a, d.coupled_col[cc]); it; ++it)
-      if (d.row_block[it.row()] < 0) keep(d.reduced_row[it.row()]);
-    for (int t = touch_outer[cc]; t < touch_outer[cc + 1]; ++t)
-      for (int r : d.pieces[touch[t]].rows) keep(r);
-    std::sort(inner.begin() + static_cast<std::ptrdiff_t>(start), inner.end());
-    outer[cc + 1] = static_cast<int>(inner.size());
+    for (int c : p.cols) count[c + 1] += static_cast<int>(p.rows.size());
+  for (int c = 0; c < d.m; ++c) count[c + 1] += count[c];
+  std::vector<int> candidates(count[d.m]), fill(count.begin(), count.end() - 1);
+  for (const BlockSparseMatrix::Block& b : mb)
+    if (b.rows > 0 && b.cols > 0 && d.row_block[b.row] < 0 && d.col_block[b.col] < 0)
+      for (int j = 0; j < b.cols; ++j) {
+        int& at = fill[d.reduced_col[b.col + j]];
+        for (int i = 0; i < b.rows; ++i) candidates[at++] = d.reduced_row[b.row + i];
+      }
+  for (const Impl::Piece& p : d.pieces)
+    for (int c : p.cols) {
+      std::copy(p.rows.begin(), p.rows.end(), candidates.begin() + fill[c]);
+      fill[c] += static_cast<int>(p.rows.size());
+    }
+  std::vector<int> outer(d.m + 1, 0), inner;
+  inner.reserve(candidates.size());
+  for (int c = 0; c < d.m; ++c) {
+    auto first = candidates.begin() + count[c], last = candidates.begin() + count[c + 1];
+    std::sort(first, last);
+    inner.insert(inner.end(), first, std::unique(first, last));
+    outer[c + 1] = static_cast<int>(inner.size());
   }
   d.S.resize(d.m, d.m);
   d.S.resizeNonZeros(static_cast<Eigen::Index>(inner.size()));
   std::copy(outer.begin(), outer.end(), d.S.outerIndexPtr());
   std::copy(inner.begin(), inner.end(), d.S.innerIndexPtr());
   std::fill(d.S.valuePtr(), d.S.valuePtr() + inner.size(), 0.0);
-  // Second pass: the destinations in S (a coupled column's rows scattered
-  // to their value index first) and in A_gl (the block's rows scattered to
-  // their place in its list, once per block).
-  std::vector<int> where(d.m, -1);
-  int scattered_block = -1;
-  for (int c = 0; c < d.n; ++c) {
-    const int cb = d.col_block[c];
-    if (cb < 0) {
-      const int cc = d.reduced_col[c];
-      for (int e = outer[cc]; e < outer[cc + 1]; ++e) where[inner[e]] = e;
-    } else if (cb != scattered_block) {
-      scattered_block = cb;
-      const std::vector<int>& rows = d.pieces[cb].rows;
-      for (size_t i = 0; i < rows.size(); ++i) where[rows[i]] = static_cast<int>(i);
-    }
-    for (int e = a.outerIndexPtr()[c]; e < a.outerIndexPtr()[c + 1]; ++e) {
-      const int r = a.innerIndexPtr()[e];
-      if (d.row_block[r] >= 0) continue;  // kinds 1 and 2, done
-      if (cb >= 0) {
-        const int rows = static_cast<int>(d.pieces[cb].rows.size());
-        d.kind[e] = 3;
-        d.dest[e] = where[d.reduced_row[r]] + rows * (c - d.blocks[cb].first_unknown);
-      } else {
-        d.dest[e] = where[d.reduced_row[r]];
+  // Each matrix block column's destination.
+  d.column_offset.clear();
+  for (size_t k = 0; k < mb.size(); ++k) {
+    const BlockSparseMatrix::Block& b = mb[k];
+    if (b.rows == 0 || b.cols == 0) continue;
+    const int rb = d.row_block[b.row], cb = d.col_block[b.col];
+    Impl::Destination& to = d.destination[k];
+    to.first = static_cast<int>(d.column_offset.size());
+    if (rb >= 0 && cb >= 0) {
+      const LocalBlock& l = d.blocks[rb];
+      to.target = Impl::kLocal;
+      to.piece = rb;
+      for (int j = 0; j < b.cols; ++j)
+        d.column_offset.push_back((b.row - l.first_equation) + l.size * (b.col + j - l.first_unknown));
+    } else if (rb >= 0) {
+      const LocalBlock& l = d.blocks[rb];
+      const int p0 = position(d.pieces[rb].cols, d.reduced_col[b.col]);
+      to.target = Impl::kLocalCoupled;
+      to.piece = rb;
+      for (int j = 0; j < b.cols; ++j) d.column_offset.push_back((b.row - l.first_equation) + l.size * (p0 + j));
+    } else if (cb >= 0) {
+      const LocalBlock& l = d.blocks[cb];
+      const int q0 = position(d.pieces[cb].rows, d.reduced_row[b.row]);
+      const int rows = static_cast<int>(d.pieces[cb].rows.size());
+      to.target = Impl::kCoupledLocal;
+      to.piece = cb;
+      for (int j = 0; j < b.cols; ++j) d.column_offset.push_back(q0 + rows * (b.col + j - l.first_unknown));
+    } else {
+      to.target = Impl::kS;
+      const int r0 = d.reduced_row[b.row];
+      for (int j = 0; j < b.cols; ++j) {
+        const int c = d.reduced_col[b.col + j];
+        const int* at = std::lower_bound(inner.data() + outer[c], inner.data() + outer[c + 1], r0);
+        d.column_offset.push_back(static_cast<int>(at - inner.data()));
       }
     }
-    if (cb < 0) scattered_block = -1;  // `where` now holds S's positions
   }
   for (size_t b = 0; b < d.blocks.size(); ++b) {
     Impl::Piece& p = d.pieces[b];
     const int s = d.blocks[b].size;
     p.slots.clear();
     for (int c : p.cols) {  // column-major, as update; p.rows sorted, so is S's column
-      const int* at = inner.data() + outer[c];
+      // From the first row by bisection: a parameter's column holds every
+      // row, and a walk from its top per block would cost blocks × rows.
+      if (p.rows.empty()) continue;
+      const int* at = std::lower_bound(inner.data() + outer[c], inner.data() + outer[c + 1], p.rows.front());
       for (int r : p.rows) {
         while (*at < r) ++at;
         p.slots.push_back(static_cast<int>(at - inner.data()));
@@ -211,9 +250,9 @@ void CondensedLu::analyze(const Eigen::SparseMatrix<double>& a) {
   message_.clear();
 }
 
-bool CondensedLu::factorize(const Eigen::SparseMatrix<double>& a) {
+bool CondensedLu::factorize(const BlockSparseMatrix& a) {
   Impl& d = *impl_;
-  if (static_cast<int>(a.rows()) != d.n || static_cast<int>(a.nonZeros()) != d.nnz) analyze(a);
+  if (!d.same_structure(a)) analyze(a);
   if (!d.valid) return false;  // message_ says why
   for (Impl::Piece& p : d.pieces) {
     p.A_ll.setZero();
@@ -222,23 +261,22 @@ bool CondensedLu::factorize(const Eigen::SparseMatrix<double>& a) {
   }
   double* S = d.S.valuePtr();
   std::fill(S, S + d.S.nonZeros(), 0.0);
-  const double* v = a.valuePtr();
-  for (int c = 0; c < d.n; ++c) {
-    const int cb = d.col_block[c];
-    for (int e = a.outerIndexPtr()[c]; e < a.outerIndexPtr()[c + 1]; ++e) {
-      const int at = d.dest[e];
-      switch (d.kind[e]) {
-        case 0:
-          if (at < 0) {
-            message_ = "an eliminated unknown appears in another block's equations";
-            return false;
-          }
-          S[at] += v[e];
-          break;
-        case 1: d.pieces[cb].A_ll.data()[at] += v[e]; break;
-        case 2: d.pieces[d.row_block[a.innerIndexPtr()[e]]].A_lg.data()[at] += v[e]; break;
-        default: d.pieces[cb].A_gl.data()[at] += v[e]; break;
-      }
+  const std::vector<BlockSparseMatrix::Block>& mb = a.blocks();
+  for (size_t k = 0; k < mb.size(); ++k) {
+    const Impl::Destination& to = d.destination[k];
+    double* base = nullptr;
+    switch (to.target) {
+      case Impl::kNone: continue;
+      case Impl::kS: base = S; break;
+      case Impl::kLocal: base = d.pieces[to.piece].A_ll.data(); break;
+      case Impl::kLocalCoupled: base = d.pieces[to.piece].A_lg.data(); break;
+      case Impl::kCoupledLocal: base = d.pieces[to.piece].A_gl.data(); break;
+    }
+    const BlockSparseMatrix::Block& b = mb[k];
+    const double* v = a.values() + b.offset;
+    for (int j = 0; j < b.cols; ++j) {
+      double* column = base + d.column_offset[to.first + j];
+      for (int i = 0; i < b.rows; ++i) column[i] += v[i + b.rows * j];
     }
   }
   for (Impl::Piece& p : d.pieces) {

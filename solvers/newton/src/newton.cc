@@ -46,23 +46,44 @@ double damping_estimate(const Eigen::VectorXd& dz, const Eigen::VectorXd& simpli
   return deviation > 0.0 ? 0.5 * rms_norm(dz, z) * damping * damping / deviation : 1.0;
 }
 
-// J's factorisation: sparse LU, or with the system's local blocks condensed.
-class Factorisation {
+// F and J at z, and J's factorisation: sparse LU of the system's sparse
+// Jacobian, or, for a system with local blocks, its block Jacobian with
+// those blocks condensed (a changed structure is analysed again there).
+class Linearisation {
  public:
-  Factorisation(const NewtonSystem& system, SparseLuBackend backend) : sparse_(backend) {
+  Linearisation(const NewtonSystem& system, SparseLuBackend backend) : sparse_(backend) {
     std::vector<LocalBlock> blocks = system.local_blocks();
     if (!blocks.empty()) condensed_ = std::make_unique<CondensedLu>(std::move(blocks), backend);
   }
-  void analyze(const Eigen::SparseMatrix<double>& J) { condensed_ ? condensed_->analyze(J) : sparse_.analyze(J); }
-  bool factorize(const Eigen::SparseMatrix<double>& J) {
-    return condensed_ ? condensed_->factorize(J) : sparse_.factorize(J);
+  bool evaluate(NewtonSystem& system, const Eigen::VectorXd& z, Eigen::VectorXd& F, std::string* error) {
+    return condensed_ ? system.block_jacobian(z, F, blocks_, error) : system.jacobian(z, F, J_, error);
+  }
+  bool factorize() {
+    if (condensed_) return condensed_->factorize(blocks_);
+    J_.makeCompressed();
+    // Symbolic analysis only when the sparsity pattern changed (compared in
+    // place: a copy per step would allocate and free megabytes on fine meshes).
+    const bool same_pattern =
+        pattern_outer_.size() == static_cast<size_t>(J_.outerSize() + 1) &&
+        pattern_inner_.size() == static_cast<size_t>(J_.nonZeros()) &&
+        std::equal(pattern_outer_.begin(), pattern_outer_.end(), J_.outerIndexPtr()) &&
+        std::equal(pattern_inner_.begin(), pattern_inner_.end(), J_.innerIndexPtr());
+    if (!same_pattern) {
+      sparse_.analyze(J_);
+      pattern_outer_.assign(J_.outerIndexPtr(), J_.outerIndexPtr() + J_.outerSize() + 1);
+      pattern_inner_.assign(J_.innerIndexPtr(), J_.innerIndexPtr() + J_.nonZeros());
+    }
+    return sparse_.factorize(J_);
   }
   Eigen::VectorXd solve(const Eigen::VectorXd& b) const { return condensed_ ? condensed_->solve(b) : sparse_.solve(b); }
   const std::string& message() const { return condensed_ ? condensed_->message() : sparse_.message(); }
 
  private:
   SparseLu sparse_;
+  Eigen::SparseMatrix<double> J_;
+  std::vector<int> pattern_outer_, pattern_inner_;
   std::unique_ptr<CondensedLu> condensed_;
+  BlockSparseMatrix blocks_;
 };
 
 std::string format(const char* fmt, double a, double b, double c) {
@@ -87,11 +108,9 @@ NewtonSummary solve_newton(NewtonSystem& system, Eigen::VectorXd& z, const Newto
     s.message = "start vector contains NaN or Inf";
     return s;
   }
-  Factorisation lu(system, options.linear_solver);
+  Linearisation lu(system, options.linear_solver);
   Eigen::VectorXd F, F_trial;
-  Eigen::SparseMatrix<double> J;
   std::string error;
-  std::vector<int> pattern_outer, pattern_inner;
   double damping = 1.0;
   // The last accepted damped step, for the next damping's prediction: its
   // correction, the simplified correction at the point it reached, and the
@@ -104,7 +123,7 @@ NewtonSummary solve_newton(NewtonSystem& system, Eigen::VectorXd& z, const Newto
   for (int it = 0; it < options.max_iterations; ++it) {
     s.iterations = it + 1;
     ++s.jacobian_evaluations;
-    if (!system.jacobian(z, F, J, &error)) {
+    if (!lu.evaluate(system, z, F, &error)) {
       s.status = error.find("NaN") != std::string::npos ? Status::kNanDetected
                                                          : Status::kEvaluationFailure;
       s.message = "iteration " + std::to_string(it) + ": " + error;
@@ -118,20 +137,7 @@ NewtonSummary solve_newton(NewtonSystem& system, Eigen::VectorXd& z, const Newto
       s.message = "residual is NaN/Inf in " + system.equation_name(s.worst_equation);
       return s;
     }
-    J.makeCompressed();
-    // Symbolic analysis only when the sparsity pattern changed (compared in
-    // place: a copy per step would allocate and free megabytes on fine meshes).
-    const bool same_pattern =
-        pattern_outer.size() == static_cast<size_t>(J.outerSize() + 1) &&
-        pattern_inner.size() == static_cast<size_t>(J.nonZeros()) &&
-        std::equal(pattern_outer.begin(), pattern_outer.end(), J.outerIndexPtr()) &&
-        std::equal(pattern_inner.begin(), pattern_inner.end(), J.innerIndexPtr());
-    if (!same_pattern) {
-      lu.analyze(J);
-      pattern_outer.assign(J.outerIndexPtr(), J.outerIndexPtr() + J.outerSize() + 1);
-      pattern_inner.assign(J.innerIndexPtr(), J.innerIndexPtr() + J.nonZeros());
-    }
-    if (!lu.factorize(J)) {
+    if (!lu.factorize()) {
       s.status = Status::kSingularJacobian;
       s.message = "Jacobian " + lu.message() + " at iteration " + std::to_string(it) +
                   " (largest residual in " + system.equation_name(s.worst_equation) + ")";

@@ -6,6 +6,8 @@
 // (block Gaussian elimination), so Newton's iterates are those of the full
 // factorisation up to rounding; the sparse factorisation only sees the
 // coupled unknowns, a fraction of the system, and no fill from the blocks.
+// The matrix comes as dense blocks (block_sparse_matrix.h): the analysis
+// and the copy into the pieces go block by block, not entry by entry.
 #include <memory>
 #include <string>
 #include <vector>
@@ -13,6 +15,7 @@
 #include <Eigen/Core>
 #include <Eigen/SparseCore>
 
+#include "libopt/solvers/block_sparse_matrix.h"
 #include "libopt/solvers/sparse_lu.h"
 
 namespace libopt {
@@ -33,13 +36,16 @@ class CondensedLu {
   ~CondensedLu();
   CondensedLu(const CondensedLu&) = delete;
   CondensedLu& operator=(const CondensedLu&) = delete;
-  // Index maps and per-block patterns; again only when the pattern changes.
-  // Blocks outside the matrix or overlapping each other are reported by
-  // the next factorize (false, with message()).
-  void analyze(const Eigen::SparseMatrix<double>& a);
+  // Index maps, each matrix block's destination and the Schur
+  // complement's pattern. Local blocks outside the matrix or overlapping
+  // each other, and matrix blocks outside it, straddling a local block's
+  // edge or tying a local block's unknowns to another's equations, are
+  // reported by the next factorize (false, with message()).
+  void analyze(const BlockSparseMatrix& a);
   // Dense block LUs and the sparse Schur complement's; false (with
-  // message()) when a block or the complement is singular.
-  bool factorize(const Eigen::SparseMatrix<double>& a);
+  // message()) when a block or the complement is singular. A structure
+  // other than the analysed one (other blocks) is analysed first.
+  bool factorize(const BlockSparseMatrix& a);
   Eigen::VectorXd solve(const Eigen::VectorXd& b) const;
   const std::string& message() const { return message_; }
 

@@ -21,6 +21,7 @@
 #include <Eigen/SparseCore>
 
 #include "libopt/logging.h"
+#include "libopt/solvers/block_sparse_matrix.h"
 #include "libopt/solvers/condensed_lu.h"
 #include "libopt/solvers/sparse_lu.h"
 #include "libopt/status.h"
@@ -38,8 +39,19 @@ class NewtonSystem {
                         Eigen::SparseMatrix<double>& J, std::string* error) = 0;
   // Groups of unknowns that only their own equations and the coupled ones
   // involve (see condensed_lu.h): Newton then eliminates them block by
-  // block before the sparse factorisation. Empty: factorise J as it is.
+  // block before the sparse factorisation, from the Jacobian as dense
+  // blocks (block_jacobian, which such a system must give). Empty:
+  // factorise J as it is.
   virtual std::vector<LocalBlock> local_blocks() const { return {}; }
+  // F(z) and its Jacobian as dense blocks, each block entirely inside one
+  // local block's equations (unknowns) or outside all; the same blocks at
+  // every call are best (a new structure is analysed again).
+  virtual bool block_jacobian(const Eigen::VectorXd& z, Eigen::VectorXd& F, BlockSparseMatrix& J,
+                              std::string* error) {
+    (void)z, (void)F, (void)J;
+    if (error) *error = "the system declares local blocks but gives no block Jacobian";
+    return false;
+  }
   // Names for diagnostics.
   virtual std::string equation_name(int i) const { return "F[" + std::to_string(i) + "]"; }
   virtual std::string unknown_name(int i) const { return "z[" + std::to_string(i) + "]"; }
