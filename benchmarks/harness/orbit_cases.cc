@@ -96,6 +96,8 @@ std::vector<Case> orbit_cases(const std::vector<int>& threads, bool quick) {
        [=]() { return collocation(tolerance, CollocationScheme::kHermiteSimpson); }},
       {kProblem, "collocation_lobatto5", 1, kReference,
        [=]() { return collocation(tolerance, CollocationScheme::kLobatto5); }},
+      {kProblem, "collocation_lobatto6", 1, kReference,
+       [=]() { return collocation(tolerance, CollocationScheme::kLobatto6); }},
       {kProblem, "direct+indirect", 1, kReference, [=]() { return direct_then_indirect(tolerance); }},
   };
   for (int t : threads) cases.push_back({kProblem, "direct", t, kReference, [=]() { return direct(t); }});

@@ -32,7 +32,10 @@ CollocationScheme scheme() {
   const char* s = std::getenv("PROFILE_SCHEME");
   if (!s) return CollocationOptions{}.scheme;
   const std::string v = s;
-  return v == "5" ? CollocationScheme::kLobatto5 : v == "4" ? CollocationScheme::kLobatto4 : CollocationScheme::kHermiteSimpson;
+  return v == "6"   ? CollocationScheme::kLobatto6
+         : v == "5" ? CollocationScheme::kLobatto5
+         : v == "4" ? CollocationScheme::kLobatto4
+                    : CollocationScheme::kHermiteSimpson;
 }
 
 void orbit() {

@@ -27,6 +27,7 @@ int stages_of(CollocationScheme scheme) {
   switch (scheme) {
     case CollocationScheme::kLobatto4: return 4;
     case CollocationScheme::kLobatto5: return 5;
+    case CollocationScheme::kLobatto6: return 6;
     case CollocationScheme::kHermiteSimpson: break;
   }
   return 3;

@@ -22,7 +22,15 @@ LobattoTableau::LobattoTableau(int stages) {
       c_ << 0.0, 0.5 - d, 0.5, 0.5 + d, 1.0;
       break;
     }
-    default: throw std::invalid_argument("LobattoTableau: 3, 4 or 5 stages");
+    case 6: {
+      // The roots of P'_5: ±sqrt(1/3 ∓ 2√7/21) on [−1, 1].
+      const double r = 2.0 * std::sqrt(7.0) / 21.0;
+      const double inner = 0.5 * std::sqrt(1.0 / 3.0 - r), outer = 0.5 * std::sqrt(1.0 / 3.0 + r);
+      c_.resize(6);
+      c_ << 0.0, 0.5 - outer, 0.5 - inner, 0.5 + inner, 0.5 + outer, 1.0;
+      break;
+    }
+    default: throw std::invalid_argument("LobattoTableau: 3 to 6 stages");
   }
   const int s = stages;
   Eigen::MatrixXd V(s, s);  // V(j, m) = c_j^m

@@ -10,7 +10,7 @@ namespace libopt::collocation {
 
 class LobattoTableau {
  public:
-  explicit LobattoTableau(int stages);  // 3, 4 or 5
+  explicit LobattoTableau(int stages);  // 3 to 6
   int stages() const { return static_cast<int>(c_.size()); }
   const Eigen::VectorXd& nodes() const { return c_; }
   const Eigen::MatrixXd& a() const { return a_; }  // stages × stages, row 0 zero

@@ -7,7 +7,7 @@
 namespace libopt::collocation {
 namespace {
 
-// Lobatto IIIA with 4 or 5 stages, the interior stages as unknowns. The
+// Lobatto IIIA with 4 to 6 stages, the interior stages as unknowns. The
 // defect of the degree-s collocation polynomial is measured halfway
 // between consecutive points; it is O(h^s), so an interval over the
 // tolerance is split into the parts that rate predicts (2 to 8, with a

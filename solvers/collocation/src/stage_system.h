@@ -1,6 +1,6 @@
 #pragma once
 // The collocation equations of an MPBVP for an s-stage Lobatto IIIA
-// formula (s = 4, 5) on a fixed mesh of intervals, as a NewtonSystem. The
+// formula (s = 4, 5, 6) on a fixed mesh of intervals, as a NewtonSystem. The
 // interior stage values are unknowns beside the nodes: z = [y at every
 // point of phase 0 (nodes and stages, in τ order), ..., phase N-1, P]. Per
 // interval [τ_i, τ_i + h] with points Y_0 … Y_{s-1} (Y_0, Y_{s-1} the

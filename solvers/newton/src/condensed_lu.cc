@@ -132,18 +132,18 @@ void CondensedLu::analyze(const BlockSparseMatrix& a) {
   for (size_t k = 0; k < mb.size(); ++k) {
     const BlockSparseMatrix::Block& b = mb[k];
     if (b.rows == 0 || b.cols == 0) continue;
-    const std::string name = "matrix block " + std::to_string(k);
+    auto name = [k] { return "matrix block " + std::to_string(k); };
     if (b.rows < 0 || b.cols < 0 || b.row < 0 || b.col < 0 || b.row > d.n - b.rows || b.col > d.n - b.cols) {
-      message_ = name + " lies outside the " + std::to_string(d.n) + " unknowns";
+      message_ = name() + " lies outside the " + std::to_string(d.n) + " unknowns";
       return;
     }
     if (!uniform(d.row_block, b.row, b.rows) || !uniform(d.col_block, b.col, b.cols)) {
-      message_ = name + " straddles the edge of a local block (split it there)";
+      message_ = name() + " straddles the edge of a local block (split it there)";
       return;
     }
     const int rb = d.row_block[b.row], cb = d.col_block[b.col];
     if (rb >= 0 && cb >= 0 && rb != cb) {
-      message_ = "an eliminated unknown appears in another block's equations (" + name + ")";
+      message_ = "an eliminated unknown appears in another block's equations (" + name() + ")";
       return;
     }
     if (rb >= 0 && cb < 0)

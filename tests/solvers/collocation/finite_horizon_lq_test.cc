@@ -59,7 +59,7 @@ void check_against_care(lqr::Subsystem subsystem, lqr::Approach approach, double
   INFO(d.worst);
   CHECK(d.max_error < 1e-6);
   CollocationOptions options;
-  options.scheme = GENERATE(CollocationScheme::kHermiteSimpson, CollocationScheme::kLobatto5);
+  options.scheme = GENERATE(CollocationScheme::kHermiteSimpson, CollocationScheme::kLobatto5, CollocationScheme::kLobatto6);
   options.residual_tolerance = options.scheme == CollocationScheme::kHermiteSimpson ? three_stage_tolerance : 1e-9;
   INFO("scheme " << static_cast<int>(options.scheme));
   const CollocationResult r = solve_collocation(c.bvp, c.guess, options);

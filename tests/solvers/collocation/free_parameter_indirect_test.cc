@@ -114,7 +114,7 @@ TEST_CASE("indirect MPBVP with free parameters: layout and exact Jacobians") {
 
 TEST_CASE("indirect path with a free parameter: drift problem p* = 1/2, J* = 1/4") {
   const CollocationScheme scheme = GENERATE(CollocationScheme::kHermiteSimpson, CollocationScheme::kLobatto4,
-                                            CollocationScheme::kLobatto5);
+                                            CollocationScheme::kLobatto5, CollocationScheme::kLobatto6);
   INFO("scheme " << static_cast<int>(scheme));
   const IndirectMpbvp bvp(testing::make_drift_problem());
   std::vector<PhaseGuess> g(1);

@@ -23,7 +23,7 @@ MpbvpSolution crude_guess(const IndirectMpbvp& bvp) {
 
 TEST_CASE("two-phase problem with a state jump and a free interface time: analytic optimum") {
   const CollocationScheme scheme = GENERATE(CollocationScheme::kHermiteSimpson, CollocationScheme::kLobatto4,
-                                            CollocationScheme::kLobatto5);
+                                            CollocationScheme::kLobatto5, CollocationScheme::kLobatto6);
   INFO("scheme " << static_cast<int>(scheme));
   const OcpProblem ocp = testing::make_two_phase_jump_problem();
   IndirectMpbvp bvp(ocp);

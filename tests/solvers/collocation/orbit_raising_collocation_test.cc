@@ -14,7 +14,7 @@ using namespace libopt;
 // of the answer, not a formula-dependent defect.
 TEST_CASE("Bryson-Ho orbit transfer by collocation from a constant-costate guess") {
   const CollocationScheme scheme = GENERATE(CollocationScheme::kHermiteSimpson, CollocationScheme::kLobatto4,
-                                            CollocationScheme::kLobatto5);
+                                            CollocationScheme::kLobatto5, CollocationScheme::kLobatto6);
   INFO("scheme " << static_cast<int>(scheme));
   const OcpProblem ocp = orbit_raising::make_problem();
   IndirectMpbvp bvp(ocp);
@@ -30,10 +30,11 @@ TEST_CASE("Bryson-Ho orbit transfer by collocation from a constant-costate guess
   CHECK(r_final == Approx(1.52527770065).margin(1e-9));
   // The higher-order formulas need far fewer points (Simpson: 1072).
   if (scheme == CollocationScheme::kLobatto5) CHECK(result.summary.mesh_points < 400);
+  if (scheme == CollocationScheme::kLobatto6) CHECK(result.summary.mesh_points < 260);
   CHECK(result.summary.boundary_residual <= 1e-8);
-  // Newton over all passes: 9 / 8 / 6 with the damping predicted and
-  // corrected from the contraction (newton.h); 11 / 10 / 11 when it was
-  // halved on failure and doubled per iteration.
+  // Newton over all passes: 9 / 8 / 6 / 6 with the damping predicted and
+  // corrected from the contraction (newton.h); 11 / 10 / 11 (three to five
+  // stages) when it was halved on failure and doubled per iteration.
   const int most = scheme == CollocationScheme::kHermiteSimpson ? 9 : scheme == CollocationScheme::kLobatto4 ? 8 : 6;
   CHECK(result.summary.newton_iterations <= most);
 }

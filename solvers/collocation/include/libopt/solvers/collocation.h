@@ -24,14 +24,17 @@ namespace libopt {
 
 // The collocation formula. kHermiteSimpson: three-stage Lobatto IIIA with
 // the midpoint eliminated (bvp4c; fourth order, C¹ cubic interpolant, its
-// defect O(h³)). kLobatto4 / kLobatto5: four / five stages with the
-// interior stage values as unknowns (orders 6 and 8 at the interval ends,
-// the collocation polynomial's defect O(h⁴) / O(h⁵)): far fewer points for
-// the same tolerance on smooth problems. The returned solution then holds
+// defect O(h³)). kLobatto4 / kLobatto5 / kLobatto6: four / five / six
+// stages with the interior stage values as unknowns (orders 6, 8 and 10 at
+// the interval ends, the collocation polynomial's defect O(h^s)): far fewer
+// points for the same tolerance on smooth problems (the orbit transfer at
+// 1e-8: 1072 / 655 / 365 / 246 points from three to six stages). A state
+// or control with corners wants the lower orders: its defect falls at the
+// formula's rate only once the corners are resolved. The returned solution then holds
 // every point (nodes and stages) as its mesh; started again from it (a
 // continuation step), every point becomes an interval end, so the mesh
 // grows by s − 1 per restart: resample such a guess onto fewer points first.
-enum class CollocationScheme { kHermiteSimpson, kLobatto4, kLobatto5 };
+enum class CollocationScheme { kHermiteSimpson, kLobatto4, kLobatto5, kLobatto6 };
 
 struct CollocationOptions {
   CollocationScheme scheme = CollocationScheme::kHermiteSimpson;
