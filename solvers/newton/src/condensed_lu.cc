@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <string>
+#include <utility>
 
 #include <Eigen/LU>
 
@@ -157,32 +158,45 @@ void CondensedLu::analyze(const BlockSparseMatrix& a) {
   }
   // S's pattern, column by column: the rows of the coupled blocks in that
   // column and of every local block whose equations touch it (its Schur
-  // update), gathered by counting, then sorted and made distinct.
+  // update), as ranges of consecutive rows (a block's rows, a piece's runs),
+  // gathered by counting, sorted per column (a handful) and merged.
+  using Range = std::pair<int, int>;  // [first, last) condensed rows
+  std::vector<std::vector<Range>> runs(d.pieces.size());
+  for (size_t b = 0; b < d.pieces.size(); ++b)
+    for (int r : d.pieces[b].rows) {
+      if (runs[b].empty() || runs[b].back().second != r) runs[b].push_back({r, r});
+      ++runs[b].back().second;
+    }
+  auto coupled_block = [&](const BlockSparseMatrix::Block& b) {
+    return b.rows > 0 && b.cols > 0 && d.row_block[b.row] < 0 && d.col_block[b.col] < 0;
+  };
   std::vector<int> count(d.m + 1, 0);
   for (const BlockSparseMatrix::Block& b : mb)
-    if (b.rows > 0 && b.cols > 0 && d.row_block[b.row] < 0 && d.col_block[b.col] < 0)
-      for (int j = 0; j < b.cols; ++j) count[d.reduced_col[b.col + j] + 1] += b.rows;
-  for (const Impl::Piece& p : d.pieces)
-    for (int c : p.cols) count[c + 1] += static_cast<int>(p.rows.size());
+    if (coupled_block(b))
+      for (int j = 0; j < b.cols; ++j) ++count[d.reduced_col[b.col + j] + 1];
+  for (size_t b = 0; b < d.pieces.size(); ++b)
+    for (int c : d.pieces[b].cols) count[c + 1] += static_cast<int>(runs[b].size());
   for (int c = 0; c < d.m; ++c) count[c + 1] += count[c];
-  std::vector<int> candidates(count[d.m]), fill(count.begin(), count.end() - 1);
+  std::vector<Range> ranges(count[d.m]);
+  std::vector<int> fill(count.begin(), count.end() - 1);
   for (const BlockSparseMatrix::Block& b : mb)
-    if (b.rows > 0 && b.cols > 0 && d.row_block[b.row] < 0 && d.col_block[b.col] < 0)
+    if (coupled_block(b))
       for (int j = 0; j < b.cols; ++j) {
-        int& at = fill[d.reduced_col[b.col + j]];
-        for (int i = 0; i < b.rows; ++i) candidates[at++] = d.reduced_row[b.row + i];
+        const int r0 = d.reduced_row[b.row];
+        ranges[fill[d.reduced_col[b.col + j]]++] = {r0, r0 + b.rows};
       }
-  for (const Impl::Piece& p : d.pieces)
-    for (int c : p.cols) {
-      std::copy(p.rows.begin(), p.rows.end(), candidates.begin() + fill[c]);
-      fill[c] += static_cast<int>(p.rows.size());
-    }
+  for (size_t b = 0; b < d.pieces.size(); ++b)
+    for (int c : d.pieces[b].cols)
+      for (const Range& r : runs[b]) ranges[fill[c]++] = r;
   std::vector<int> outer(d.m + 1, 0), inner;
-  inner.reserve(candidates.size());
   for (int c = 0; c < d.m; ++c) {
-    auto first = candidates.begin() + count[c], last = candidates.begin() + count[c + 1];
+    auto first = ranges.begin() + count[c], last = ranges.begin() + count[c + 1];
     std::sort(first, last);
-    inner.insert(inner.end(), first, std::unique(first, last));
+    int next = 0;  // rows below it are in the column already
+    for (auto r = first; r != last; ++r) {
+      for (int i = std::max(r->first, next); i < r->second; ++i) inner.push_back(i);
+      next = std::max(next, r->second);
+    }
     outer[c + 1] = static_cast<int>(inner.size());
   }
   d.S.resize(d.m, d.m);
@@ -231,16 +245,15 @@ void CondensedLu::analyze(const BlockSparseMatrix& a) {
     Impl::Piece& p = d.pieces[b];
     const int s = d.blocks[b].size;
     p.slots.clear();
-    for (int c : p.cols) {  // column-major, as update; p.rows sorted, so is S's column
-      // From the first row by bisection: a parameter's column holds every
-      // row, and a walk from its top per block would cost blocks × rows.
-      if (p.rows.empty()) continue;
-      const int* at = std::lower_bound(inner.data() + outer[c], inner.data() + outer[c + 1], p.rows.front());
-      for (int r : p.rows) {
-        while (*at < r) ++at;
-        p.slots.push_back(static_cast<int>(at - inner.data()));
+    // Column-major, as update. A run of consecutive rows is consecutive in
+    // S's column too: one bisection per run (a parameter's column holds
+    // every row, and a walk from its top per block would cost blocks × rows).
+    for (int c : p.cols)
+      for (const Range& r : runs[b]) {
+        const int at = static_cast<int>(
+            std::lower_bound(inner.data() + outer[c], inner.data() + outer[c + 1], r.first) - inner.data());
+        for (int i = 0; i < r.second - r.first; ++i) p.slots.push_back(at + i);
       }
-    }
     p.A_ll.setZero(s, s);
     p.A_lg.setZero(s, static_cast<Eigen::Index>(p.cols.size()));
     p.A_gl.setZero(static_cast<Eigen::Index>(p.rows.size()), s);
