@@ -142,3 +142,27 @@ TEST_CASE("newton: a step that overshoots far is damped, and full steps resume n
   CHECK(s.iterations <= 5);
   CHECK(s.residual_evaluations <= 12);
 }
+
+TEST_CASE("newton: a system that declares local blocks without a block Jacobian is told so") {
+  // F(z) = z − 1 with its first unknown declared local: Newton condenses
+  // such systems from their block Jacobian, which this one does not give.
+  class Declared final : public NewtonSystem {
+   public:
+    int size() const override { return 2; }
+    bool residual(const Eigen::VectorXd& z, Eigen::VectorXd& F, std::string*) override {
+      F = z - Eigen::VectorXd::Ones(2);
+      return true;
+    }
+    bool jacobian(const Eigen::VectorXd& z, Eigen::VectorXd& F, Eigen::SparseMatrix<double>& J,
+                  std::string* e) override {
+      J.resize(2, 2);
+      J.setIdentity();
+      return residual(z, F, e);
+    }
+    std::vector<LocalBlock> local_blocks() const override { return {{0, 0, 1}}; }
+  } system;
+  Eigen::VectorXd z = Eigen::VectorXd::Zero(2);
+  const NewtonSummary s = solve_newton(system, z, {});
+  CHECK(s.status == Status::kEvaluationFailure);
+  CHECK(s.message.find("no block Jacobian") != std::string::npos);
+}
