@@ -5,7 +5,8 @@ namespace libopt {
 int BlockSparseMatrix::add_block(int row, int col, int rows, int cols) {
   const int offset = static_cast<int>(values_.size());
   blocks_.push_back({row, col, rows, cols, offset});
-  values_.resize(values_.size() + static_cast<size_t>(rows) * static_cast<size_t>(cols), 0.0);
+  // A negative extent (reported by the factorisation) holds no values.
+  if (rows > 0 && cols > 0) values_.resize(values_.size() + static_cast<size_t>(rows) * static_cast<size_t>(cols), 0.0);
   return static_cast<int>(blocks_.size()) - 1;
 }
 

@@ -161,12 +161,14 @@ TEST_CASE("condensed LU: blocks outside the matrix or overlapping are reported, 
   CondensedLu lu(outside, SparseLuBackend::kKlu);
   lu.factorize(a);
   CHECK(lu.message().find("outside") != std::string::npos);
-  // A matrix block past the last row.
-  BlockSparseMatrix beyond = a;
-  beyond.add_block(n - 1, 0, 2, 1);
-  CondensedLu past(m.blocks, SparseLuBackend::kKlu);
-  CHECK_FALSE(past.factorize(beyond));
-  CHECK(past.message().find("matrix block") != std::string::npos);
+  // A matrix block past the last row, and one of negative extent.
+  for (const Place& bad : {Place{n - 1, 0, 2, 1}, Place{0, 0, -2, 3}}) {
+    BlockSparseMatrix beyond = a;
+    beyond.add_block(bad[0], bad[1], bad[2], bad[3]);
+    CondensedLu past(m.blocks, SparseLuBackend::kKlu);
+    CHECK_FALSE(past.factorize(beyond));
+    CHECK(past.message().find("matrix block") != std::string::npos);
+  }
 }
 
 TEST_CASE("condensed LU: scattered couplings (blocks in few, different rows and columns) solve exactly") {
