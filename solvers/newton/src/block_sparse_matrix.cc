@@ -27,10 +27,10 @@ Eigen::Map<const Eigen::MatrixXd> BlockSparseMatrix::block(int id) const {
 
 void BlockSparseMatrix::set_zero() { std::fill(values_.begin(), values_.end(), 0.0); }
 
-bool BlockSparseMatrix::same_structure(const BlockSparseMatrix& other) const {
-  if (size_ != other.size_ || blocks_.size() != other.blocks_.size()) return false;
+bool BlockSparseMatrix::same_structure(int size, const std::vector<Block>& blocks) const {
+  if (size_ != size || blocks_.size() != blocks.size()) return false;
   for (size_t i = 0; i < blocks_.size(); ++i) {
-    const Block &a = blocks_[i], &b = other.blocks_[i];
+    const Block &a = blocks_[i], &b = blocks[i];
     if (a.row != b.row || a.col != b.col || a.rows != b.rows || a.cols != b.cols) return false;
   }
   return true;

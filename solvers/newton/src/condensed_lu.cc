@@ -47,14 +47,6 @@ struct CondensedLu::Impl {
   bool valid = false;             // analyze succeeded (else message_ says why)
   SparseLu sparse;
   explicit Impl(SparseLuBackend backend) : sparse(backend) {}
-  bool same_structure(const BlockSparseMatrix& a) const {
-    if (a.size() != n || a.blocks().size() != analysed.size()) return false;
-    for (size_t k = 0; k < analysed.size(); ++k) {
-      const BlockSparseMatrix::Block &x = analysed[k], &y = a.blocks()[k];
-      if (x.row != y.row || x.col != y.col || x.rows != y.rows || x.cols != y.cols) return false;
-    }
-    return true;
-  }
 };
 
 CondensedLu::CondensedLu(std::vector<LocalBlock> blocks, SparseLuBackend backend)
@@ -265,7 +257,7 @@ void CondensedLu::analyze(const BlockSparseMatrix& a) {
 
 bool CondensedLu::factorize(const BlockSparseMatrix& a) {
   Impl& d = *impl_;
-  if (!d.same_structure(a)) analyze(a);
+  if (!a.same_structure(d.n, d.analysed)) analyze(a);
   if (!d.valid) return false;  // message_ says why
   for (Impl::Piece& p : d.pieces) {
     p.A_ll.setZero();

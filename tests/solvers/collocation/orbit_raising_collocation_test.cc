@@ -28,7 +28,7 @@ TEST_CASE("Bryson-Ho orbit transfer by collocation from a constant-costate guess
   const auto& y = result.solution.phases[0].y;
   const double r_final = y(0, y.cols() - 1);
   CHECK(r_final == Approx(1.52527770065).margin(1e-9));
-  // The higher-order formulas need far fewer points (Simpson: 1072).
+  // The higher-order formulas need far fewer points (Simpson: 1069).
   if (scheme == CollocationScheme::kLobatto5) CHECK(result.summary.mesh_points < 400);
   if (scheme == CollocationScheme::kLobatto6) CHECK(result.summary.mesh_points < 260);
   CHECK(result.summary.boundary_residual <= 1e-8);

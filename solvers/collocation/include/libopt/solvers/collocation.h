@@ -28,7 +28,7 @@ namespace libopt {
 // stages with the interior stage values as unknowns (orders 6, 8 and 10 at
 // the interval ends, the collocation polynomial's defect O(h^s)): far fewer
 // points for the same tolerance on smooth problems (the orbit transfer at
-// 1e-8: 1072 / 655 / 365 / 246 points from three to six stages). A state
+// 1e-8: 1069 / 655 / 365 / 246 points from three to six stages). A state
 // or control with corners wants the lower orders: its defect falls at the
 // formula's rate only once the corners are resolved. The returned solution then holds
 // every point (nodes and stages) as its mesh; started again from it (a

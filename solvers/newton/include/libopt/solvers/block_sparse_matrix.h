@@ -37,8 +37,10 @@ class BlockSparseMatrix {
   Eigen::Map<const Eigen::MatrixXd> block(int id) const;
   const double* values() const { return values_.data(); }
   void set_zero();
-  // The same blocks in the same places (the values aside).
-  bool same_structure(const BlockSparseMatrix& other) const;
+  // The same blocks in the same places (the values aside), as another
+  // matrix's or a size and blocks kept from one.
+  bool same_structure(const BlockSparseMatrix& other) const { return same_structure(other.size_, other.blocks_); }
+  bool same_structure(int size, const std::vector<Block>& blocks) const;
   // As a compressed sparse matrix (diagnostics and the uncondensed paths;
   // entries outside the matrix left out).
   Eigen::SparseMatrix<double> to_sparse() const;
