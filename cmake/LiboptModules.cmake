@@ -29,7 +29,8 @@ set(_libopt_about_solve "one-call strategy over the back-ends that are built")
 # libopt modules a module cannot be built without. (solve uses direct,
 # collocation, shooting, continuation and simulation when they are built
 # and skips the others, so it needs none of them.)
-set(_libopt_needs_collocation newton)
+set(_libopt_needs_newton parallel)
+set(_libopt_needs_collocation newton parallel)
 set(_libopt_needs_shooting newton parallel)
 set(_libopt_needs_direct parallel)
 

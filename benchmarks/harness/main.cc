@@ -144,7 +144,7 @@ int main(int argc, char** argv) {
   int direct_nodes = 0;
   bool return_freed_memory = false;
   app.add_flag("--quick", quick, "tiny configuration (smoke test): cheap cases, no warm-up, at most 2 timed runs");
-  app.add_option("--threads", threads, "thread counts for multiple shooting and the direct rows' evaluations (default 1..all cores)")
+  app.add_option("--threads", threads, "thread counts for multiple shooting, collocation and the direct rows' evaluations (default 1..all cores)")
       ->delimiter(',')
       ->check(CLI::Range(1, 256));
   app.add_option("--repeat", repeat, "timed runs per case (after one warm-up)")->check(CLI::Range(1, 1000));

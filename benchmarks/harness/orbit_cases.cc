@@ -1,6 +1,8 @@
-// Bryson & Ho orbit transfer: collocation (the reference), direct → indirect
-// handoff, and direct Ipopt and multiple shooting per thread count.
+// Bryson & Ho orbit transfer: collocation by three, five and six stages
+// (three: the reference), direct → indirect handoff, and direct Ipopt and
+// multiple shooting; each but the handoff per thread count.
 #include <algorithm>
+#include <utility>
 
 #include "cases.h"
 #include "libopt/indirect.h"
@@ -40,10 +42,11 @@ double final_radius(const DirectResult& r) {
 }
 
 CollocationResult collocate(const IndirectMpbvp& bvp, const MpbvpSolution& guess, double tolerance,
-                            CollocationScheme scheme = CollocationScheme::kHermiteSimpson) {
+                            CollocationScheme scheme = CollocationScheme::kHermiteSimpson, int threads = 1) {
   CollocationOptions o;
   o.residual_tolerance = tolerance;
   o.scheme = scheme;
+  o.threads = threads;
   return solve_collocation(bvp, guess, o);
 }
 
@@ -52,9 +55,9 @@ DirectResult transcribe(const IndirectMpbvp& bvp, int threads = 1) {
   return solve_direct(bvp.problem(), &guess, direct_options(threads));
 }
 
-Outcome collocation(double tolerance, CollocationScheme scheme) {
+Outcome collocation(double tolerance, CollocationScheme scheme, int threads) {
   IndirectMpbvp bvp(orbit_raising::make_problem());
-  const CollocationResult r = collocate(bvp, cold_guess(bvp), tolerance, scheme);
+  const CollocationResult r = collocate(bvp, cold_guess(bvp), tolerance, scheme, threads);
   return outcome_of(r, final_radius(bvp, r.solution));
 }
 
@@ -91,15 +94,15 @@ std::vector<Case> orbit_cases(const std::vector<int>& threads, bool quick) {
   // --quick needs a third of the mesh points and a quarter of the segments.
   const double tolerance = quick ? 1e-6 : 1e-8;
   const int segments = quick ? 4 : 16;
-  std::vector<Case> cases = {
-      {kProblem, "collocation", 1, kReference,
-       [=]() { return collocation(tolerance, CollocationScheme::kHermiteSimpson); }},
-      {kProblem, "collocation_lobatto5", 1, kReference,
-       [=]() { return collocation(tolerance, CollocationScheme::kLobatto5); }},
-      {kProblem, "collocation_lobatto6", 1, kReference,
-       [=]() { return collocation(tolerance, CollocationScheme::kLobatto6); }},
-      {kProblem, "direct+indirect", 1, kReference, [=]() { return direct_then_indirect(tolerance); }},
-  };
+  std::vector<Case> cases;
+  const std::pair<const char*, CollocationScheme> schemes[] = {
+      {"collocation", CollocationScheme::kHermiteSimpson},
+      {"collocation_lobatto5", CollocationScheme::kLobatto5},
+      {"collocation_lobatto6", CollocationScheme::kLobatto6}};
+  for (const auto& [method, scheme] : schemes)
+    for (int t : threads)
+      cases.push_back({kProblem, method, t, kReference, [=, s = scheme]() { return collocation(tolerance, s, t); }});
+  cases.push_back({kProblem, "direct+indirect", 1, kReference, [=]() { return direct_then_indirect(tolerance); }});
   for (int t : threads) cases.push_back({kProblem, "direct", t, kReference, [=]() { return direct(t); }});
   for (int t : threads)
     cases.push_back({kProblem, "shooting", t, kReference, [=]() { return shooting(t, segments); }});

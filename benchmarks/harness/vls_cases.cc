@@ -30,6 +30,7 @@ Outcome ascent(SolveMethod method, int threads, bool cold_guess) {
   o.collocation.residual_tolerance = 1e-6;
   o.collocation.newton.max_iterations = 40;
   o.shooting.threads = threads;
+  o.collocation.threads = threads;
   o.direct = direct_options(method == SolveMethod::kDirect ? threads : 1);
   const Guess guess = vls::cold_start_guess(c, problem);
   const SolveResult r = solve(problem, o, cold_guess ? &guess : nullptr);
@@ -45,8 +46,9 @@ Outcome ascent(SolveMethod method, int threads, bool cold_guess) {
 
 std::vector<Case> vls_cases(const std::vector<int>& threads) {
   std::vector<Case> cases;
-  cases.push_back({kProblem, "collocation", 1, kReference,
-                   []() { return ascent(SolveMethod::kCollocation, 1, true); }});
+  for (int t : threads)
+    cases.push_back({kProblem, "collocation", t, kReference,
+                     [=]() { return ascent(SolveMethod::kCollocation, t, true); }});
   cases.push_back({kProblem, "direct+indirect", 1, kReference,
                    []() { return ascent(SolveMethod::kDirectThenCollocation, 1, true); }});
   cases.push_back({kProblem, "solve_auto_no_guess", 1, kReference,

@@ -9,7 +9,8 @@
 // solve's start; PROFILE_GUESS_POINTS (orbit): the spiral guess's points
 // (default 21, as the harness); PROFILE_MAX_REFINEMENTS (orbit): stop
 // after that many mesh passes (the answer of an earlier pass);
-// PROFILE_UMFPACK (orbit): UMFPACK instead of KLU for the sparse part.
+// PROFILE_UMFPACK (orbit): UMFPACK instead of KLU for the sparse part;
+// PROFILE_THREADS: CollocationOptions::threads (default 1).
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
@@ -38,6 +39,11 @@ CollocationScheme scheme() {
                     : CollocationScheme::kHermiteSimpson;
 }
 
+int threads() {
+  const char* t = std::getenv("PROFILE_THREADS");
+  return t ? std::atoi(t) : 1;
+}
+
 void orbit() {
   IndirectMpbvp bvp(orbit_raising::make_problem());
   PhaseGuess g;
@@ -49,6 +55,7 @@ void orbit() {
   o.scheme = scheme();
   if (const char* m = std::getenv("PROFILE_MAX_REFINEMENTS")) o.max_refinements = std::atoi(m);
   if (std::getenv("PROFILE_UMFPACK")) o.newton.linear_solver = SparseLuBackend::kUmfpack;
+  o.threads = threads();
   const auto start = std::chrono::steady_clock::now();
   if (std::getenv("PROFILE_VERBOSE"))  // each line with the time since the solve began
     o.newton.log = [start](LogLevel, const std::string& line) {
@@ -59,8 +66,8 @@ void orbit() {
   const OcpTrajectory tr = bvp.trajectory(r.solution);
   const auto& x = tr.phases.back().x;
   const CollocationSummary& s = r.summary;
-  std::printf("orbit: %s r(tf) = %.12f, %d Newton iterations, %d refinements, %d points, "
-              "%d rhs, %d Jacobians, %.4f s\n",
+  std::printf("orbit: %s r(tf) = %.17g, %d Newton iterations, %d refinements, %d points, "
+              "%d rhs, %d Jacobians, %.5f s\n",
               to_string(s.status).c_str(), x(0, x.cols() - 1), s.newton_iterations, s.refinements,
               s.mesh_points, s.rhs_evaluations, s.jacobian_evaluations, s.wall_time_s);
 }
@@ -73,6 +80,7 @@ void vls_thesis() {
   o.collocation.residual_tolerance = 1e-6;
   o.collocation.newton.max_iterations = 40;
   o.collocation.scheme = scheme();
+  o.collocation.threads = threads();
   if (std::getenv("PROFILE_VERBOSE"))
     o.log = [](LogLevel, const std::string& line) { std::printf("  %s\n", line.c_str()); };
   const Guess guess = vls::cold_start_guess(c, problem);

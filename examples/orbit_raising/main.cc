@@ -45,7 +45,7 @@ int main(int argc, char** argv) {
   int threads = 1;
   app.add_option("--method", method, "solver back-end")
       ->check(CLI::IsMember({"collocation", "shooting", "direct"}));
-  app.add_option("--threads", threads, "threads for multiple shooting (0: all cores)")
+  app.add_option("--threads", threads, "threads for multiple shooting, collocation and the direct evaluations (0: all cores)")
       ->check(CLI::Range(0, 256));
   return driver::run_driver(app, argc, argv, [&]() -> int {
     driver::Config config = driver::load_config(common);
@@ -60,6 +60,8 @@ int main(int argc, char** argv) {
     options.collocation.residual_tolerance = settings.residual_tolerance;
     options.shooting.segments_per_phase = settings.segments;
     options.shooting.threads = threads;
+    options.collocation.threads = threads;
+    options.direct.threads = threads;
     const Guess guess = initial_guess(problem, settings);
     const SolveResult result = solve(problem, options, &guess);
     const OcpTrajectory& trajectory = result.trajectory;

@@ -51,7 +51,7 @@ int main(int argc, char** argv) {
       ->check(CLI::IsMember(libopt::vls::configuration_names()));
   app.add_option("--method", method, "solver back-end (default: collocation)")
       ->check(CLI::IsMember({"collocation", "shooting", "direct", "direct+indirect"}));
-  app.add_option("--threads", threads, "threads for multiple shooting and the direct solves' evaluations (0: all cores)")
+  app.add_option("--threads", threads, "threads for multiple shooting, collocation and the direct solves' evaluations (0: all cores)")
       ->check(CLI::Range(0, 256));
   bool optimize_staging = false;
   app.add_flag("--optimize-staging", optimize_staging,

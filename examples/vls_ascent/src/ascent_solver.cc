@@ -49,7 +49,8 @@ libopt::SolveOptions solve_options(const SolveOptions& o) {
   s.collocation.newton.max_iterations = 40;
   s.shooting.segments_per_phase = o.shooting_segments;
   s.shooting.threads = o.threads;
-  s.direct.threads = o.threads;  // its point evaluations (the same answer on any count)
+  s.collocation.threads = o.threads;  // each of these gives the same answer on any count
+  s.direct.threads = o.threads;       // (its point evaluations)
   s.direct.nodes = 21;
   s.direct.max_iterations = o.direct_max_iterations;
   if (o.problem.max_dynamic_pressure_pa > 0) {

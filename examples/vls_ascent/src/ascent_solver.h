@@ -39,7 +39,7 @@ struct SolveOptions {
   double residual_tolerance = 1e-6;
   int guess_nodes = 11;                 // per phase
   int shooting_segments = 8;            // per phase
-  int threads = 1;                      // shooting, and the direct solves' evaluations
+  int threads = 1;                      // shooting, collocation and the direct solves' evaluations
   // Ipopt iterations per mesh of the direct path (DirectOptions's default);
   // a sweep caps it so that an unreachable point fails in seconds (the
   // minimum-violation solve then gives the evidence).

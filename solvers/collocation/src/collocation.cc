@@ -6,6 +6,7 @@
 #include <optional>
 #include <sstream>
 
+#include "libopt/solvers/task_pool.h"
 #include "lobatto.h"
 #include "mesh_pass.h"
 
@@ -46,6 +47,7 @@ bool CollocationOptions::validate(std::string* why) const {
   if (max_refinements < 0) return fail("max_refinements must be non-negative");
   if (newton.max_iterations < 1) return fail("newton.max_iterations must be positive");
   if (!(newton.tolerance > 0)) return fail("newton.tolerance must be positive");
+  if (threads < 0) return fail("threads must be 0 (one per hardware thread) or positive");
   return true;
 }
 
@@ -86,20 +88,24 @@ CollocationResult solve_collocation(const Mpbvp& problem, const MpbvpSolution& g
   const int stages = stages_of(options.scheme);
   const std::optional<LobattoTableau> tableau =
       stages > 3 ? std::optional<LobattoTableau>(stages) : std::nullopt;
+  sum.threads = resolve_thread_count(options.threads);
+  std::optional<TaskPool> threads;  // one pool for every pass
+  if (sum.threads > 1) threads.emplace(sum.threads);
+  TaskPool* const pool = threads ? &*threads : nullptr;
 
   MeshResiduals previous;  // of the last pass (none before the first)
   for (int pass = 0;; ++pass) {
     std::unique_ptr<MeshPass> mesh;
     if (tableau)
-      mesh = collocation::make_stage_pass(problem, *tableau, meshes);
+      mesh = collocation::make_stage_pass(problem, *tableau, meshes, pool);
     else
-      mesh = collocation::make_simpson_pass(problem, meshes);
+      mesh = collocation::make_simpson_pass(problem, meshes, pool);
     sum.mesh_points = mesh->points(meshes);
     Eigen::VectorXd z = mesh->pack(current);
     // The residual at the solution comes with the defect estimate below.
     NewtonOptions newton = options.newton;
     newton.final_residual = false;
-    const NewtonSummary ns = solve_newton(mesh->system(), z, newton);
+    const NewtonSummary ns = solve_newton(mesh->system(), z, newton, pool);
     sum.newton_iterations += ns.iterations;
     sum.jacobian_evaluations += ns.jacobian_evaluations;
     sum.boundary_residual = 0.0;

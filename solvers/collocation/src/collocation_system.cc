@@ -1,5 +1,7 @@
 #include "collocation_system.h"
 
+#include <algorithm>
+
 namespace libopt::collocation {
 namespace {
 
@@ -13,15 +15,23 @@ void add_block(Triplets& t, int row, int col, const Eigen::MatrixXd& block) {
 
 }  // namespace
 
-CollocationSystem::CollocationSystem(const Mpbvp& problem, std::vector<Eigen::VectorXd> meshes)
-    : problem_(problem), meshes_(std::move(meshes)) {
+CollocationSystem::CollocationSystem(const Mpbvp& problem, std::vector<Eigen::VectorXd> meshes, TaskPool* pool)
+    : problem_(problem), meshes_(std::move(meshes)), pool_(pool) {
   int off = 0, rows = 0;
+  first_node_.push_back(0);
   for (int k = 0; k < problem.num_phases(); ++k) {
     offset_.push_back(off);
     const int M = static_cast<int>(meshes_[k].size());
+    for (Eigen::Index i = 0; i + 1 < M; ++i) {
+      intervals_.push_back({k, i});
+      interval_row_.push_back(rows + problem.dimension(k) * static_cast<int>(i));
+    }
     off += problem.dimension(k) * M;
     rows += problem.dimension(k) * (M - 1);
+    first_node_.push_back(first_node_.back() + M);
   }
+  nodes_.resize(static_cast<size_t>(first_node_.back()));
+  rows_.resize(intervals_.size());
   p_offset_ = off;
   size_ = off + problem.num_parameters();
   boundary_offset_ = rows;
@@ -49,7 +59,7 @@ bool CollocationSystem::jacobian(const Eigen::VectorXd& z, Eigen::VectorXd& R,
 
 bool CollocationSystem::node_slopes(const Eigen::VectorXd& z, std::vector<Eigen::MatrixXd>& F,
                                     std::string* error) {
-  return slopes(problem_, layout_, z, F, &rhs_evaluations_, error);
+  return slopes(problem_, layout_, z, F, &rhs_evaluations_, pool_, error);
 }
 
 bool CollocationSystem::evaluate(const Eigen::VectorXd& z, Eigen::VectorXd& R, Triplets* t,
@@ -59,64 +69,74 @@ bool CollocationSystem::evaluate(const Eigen::VectorXd& z, Eigen::VectorXd& R, T
   const Eigen::VectorXd P = z.tail(np);
   R.resize(size_);
   const bool jac = t != nullptr;
-  int row = 0;
-  std::vector<Eigen::VectorXd> ya(N), yb(N);
-  Eigen::VectorXd fa, fb, fm, ym;
-  Eigen::MatrixXd Ja, Jb, Jm, Pa, Pb, Pm;
-  for (int k = 0; k < N; ++k) {
-    const int d = problem_.dimension(k);
-    const Eigen::VectorXd& tau = meshes_[k];
-    const Eigen::Index M = tau.size();
-    const Eigen::MatrixXd I = Eigen::MatrixXd::Identity(d, d);
-    auto y = [&](Eigen::Index j) { return z.segment(offset_[k] + d * j, d); };
-    ya[k] = y(0);
-    yb[k] = y(M - 1);
-    ++rhs_evaluations_;
-    if (!problem_.rhs(k, tau(0), y(0), P, fa, jac ? &Ja : nullptr, jac ? &Pa : nullptr, error))
-      return false;
-    for (Eigen::Index i = 0; i + 1 < M; ++i) {
-      const double h = tau(i + 1) - tau(i);
-      rhs_evaluations_ += 2;
-      if (!problem_.rhs(k, tau(i + 1), y(i + 1), P, fb, jac ? &Jb : nullptr, jac ? &Pb : nullptr,
-                        error))
-        return false;
-      ym = 0.5 * (y(i) + y(i + 1)) - h / 8.0 * (fb - fa);
-      if (!problem_.rhs(k, tau(i) + 0.5 * h, ym, P, fm, jac ? &Jm : nullptr, jac ? &Pm : nullptr,
-                        error))
-        return false;
-      R.segment(row, d) = y(i + 1) - y(i) - h / 6.0 * (fa + 4.0 * fm + fb);
-      if (jac) {
-        const Eigen::MatrixXd dym_da = 0.5 * I + h / 8.0 * Ja;
-        const Eigen::MatrixXd dym_db = 0.5 * I - h / 8.0 * Jb;
-        add_block(*t, row, offset_[k] + d * i, -I - h / 6.0 * (Ja + 4.0 * Jm * dym_da));
-        add_block(*t, row, offset_[k] + d * (i + 1), I - h / 6.0 * (Jb + 4.0 * Jm * dym_db));
-        if (np > 0) {
-          const Eigen::MatrixXd dym_dp = -h / 8.0 * (Pb - Pa);
-          add_block(*t, row, p_offset_, -h / 6.0 * (Pa + 4.0 * (Pm + Jm * dym_dp) + Pb));
-        }
-      }
-      row += d;
-      fa.swap(fb);
-      if (jac) {
-        Ja.swap(Jb);
-        Pa.swap(Pb);
-      }
+  // Every node's F, then every interval's midpoint and rows from them.
+  auto at_node = [&](int, int q, std::string* why) {
+    const int k = static_cast<int>(std::upper_bound(first_node_.begin(), first_node_.end(), q) -
+                                   first_node_.begin()) - 1;
+    const int d = problem_.dimension(k), j = q - first_node_[k];
+    PointRhs& n = nodes_[static_cast<size_t>(q)];
+    return problem_.rhs(k, meshes_[k](j), z.segment(offset_[k] + d * j, d), P, n.f, jac ? &n.f_y : nullptr,
+                        jac ? &n.f_p : nullptr, why);
+  };
+  rhs_evaluations_ += first_node_.back() + static_cast<int>(intervals_.size());
+  if (!run_checked(pool_, first_node_.back(), at_node, error)) return false;
+  auto in_interval = [&](int, int g, std::string* why) {
+    const auto [k, i] = intervals_[static_cast<size_t>(g)];
+    return interval_rows(k, i, g, z, P, jac, R, why);
+  };
+  if (!run_checked(pool_, static_cast<int>(intervals_.size()), in_interval, error)) return false;
+  if (jac) {
+    for (size_t g = 0; g < intervals_.size(); ++g) {
+      const auto [k, i] = intervals_[g];
+      const int d = problem_.dimension(k), row = interval_row_[g];
+      add_block(*t, row, offset_[k] + d * static_cast<int>(i), rows_[g].start);
+      add_block(*t, row, offset_[k] + d * static_cast<int>(i + 1), rows_[g].end);
+      if (np > 0) add_block(*t, row, p_offset_, rows_[g].parameters);
     }
   }
   // Boundary rows.
+  std::vector<Eigen::VectorXd> ya(N), yb(N);
+  for (int k = 0; k < N; ++k) {
+    const int d = problem_.dimension(k);
+    ya[k] = z.segment(offset_[k], d);
+    yb[k] = z.segment(offset_[k] + d * static_cast<int>(meshes_[k].size() - 1), d);
+  }
   Eigen::VectorXd g;
   BoundaryJacobian bj;
   if (!problem_.boundary(ya, yb, P, g, jac ? &bj : nullptr, error)) return false;
-  R.segment(row, g.size()) = g;
+  R.segment(boundary_offset_, g.size()) = g;
   if (jac) {
     for (int k = 0; k < N; ++k) {
       const int d = problem_.dimension(k);
       const Eigen::Index M = meshes_[k].size();
-      add_block(*t, row, offset_[k], bj.d_start[k]);
-      add_block(*t, row, offset_[k] + d * (M - 1), bj.d_end[k]);
+      add_block(*t, boundary_offset_, offset_[k], bj.d_start[k]);
+      add_block(*t, boundary_offset_, offset_[k] + d * (M - 1), bj.d_end[k]);
     }
-    if (np > 0) add_block(*t, row, p_offset_, bj.d_parameters);
+    if (np > 0) add_block(*t, boundary_offset_, p_offset_, bj.d_parameters);
   }
+  return true;
+}
+
+bool CollocationSystem::interval_rows(int k, Eigen::Index i, int g, const Eigen::VectorXd& z,
+                                      const Eigen::VectorXd& P, bool jac, Eigen::VectorXd& R, std::string* error) {
+  const int d = problem_.dimension(k), np = problem_.num_parameters();
+  const Eigen::VectorXd& tau = meshes_[k];
+  const double h = tau(i + 1) - tau(i);
+  auto y = [&](Eigen::Index j) { return z.segment(offset_[k] + d * j, d); };
+  const PointRhs& a = nodes_[static_cast<size_t>(first_node_[k] + i)];
+  const PointRhs& b = nodes_[static_cast<size_t>(first_node_[k] + i + 1)];
+  IntervalRows& out = rows_[static_cast<size_t>(g)];
+  PointRhs& m = out.mid;
+  out.y_mid = 0.5 * (y(i) + y(i + 1)) - h / 8.0 * (b.f - a.f);
+  if (!problem_.rhs(k, tau(i) + 0.5 * h, out.y_mid, P, m.f, jac ? &m.f_y : nullptr, jac ? &m.f_p : nullptr,
+                    error))
+    return false;
+  R.segment(interval_row_[static_cast<size_t>(g)], d) = y(i + 1) - y(i) - h / 6.0 * (a.f + 4.0 * m.f + b.f);
+  if (!jac) return true;
+  const auto I = Eigen::MatrixXd::Identity(d, d);
+  out.start = -I - h / 6.0 * (a.f_y + 4.0 * m.f_y * (0.5 * I + h / 8.0 * a.f_y));
+  out.end = I - h / 6.0 * (b.f_y + 4.0 * m.f_y * (0.5 * I - h / 8.0 * b.f_y));
+  if (np > 0) out.parameters = -h / 6.0 * (a.f_p + 4.0 * (m.f_p + m.f_y * (-h / 8.0 * (b.f_p - a.f_p))) + b.f_p);
   return true;
 }
 

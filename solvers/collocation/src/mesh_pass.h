@@ -9,6 +9,7 @@
 
 #include "libopt/mpbvp.h"
 #include "libopt/solvers/newton.h"
+#include "libopt/solvers/task_pool.h"
 #include "lobatto.h"
 
 namespace libopt::collocation {
@@ -42,10 +43,13 @@ class MeshPass {
   virtual int points(const std::vector<Eigen::VectorXd>& meshes) const = 0;
 };
 
-// The three-stage formula with the midpoint eliminated (bvp4c).
-std::unique_ptr<MeshPass> make_simpson_pass(const Mpbvp& problem, const std::vector<Eigen::VectorXd>& meshes);
-// Lobatto IIIA with tableau.stages() = 4 or 5, the interior stages as unknowns.
+// The three-stage formula with the midpoint eliminated (bvp4c); it
+// evaluates on `pool` (may be null: the calling thread).
+std::unique_ptr<MeshPass> make_simpson_pass(const Mpbvp& problem, const std::vector<Eigen::VectorXd>& meshes,
+                                            TaskPool* pool);
+// Lobatto IIIA with tableau.stages() = 4 to 6, the interior stages as
+// unknowns; it evaluates on `pool` (may be null: the calling thread).
 std::unique_ptr<MeshPass> make_stage_pass(const Mpbvp& problem, const LobattoTableau& tableau,
-                                          const std::vector<Eigen::VectorXd>& meshes);
+                                          const std::vector<Eigen::VectorXd>& meshes, TaskPool* pool);
 
 }  // namespace libopt::collocation

@@ -1,5 +1,7 @@
 #include "point_values.h"
 
+#include <algorithm>
+
 namespace libopt::collocation {
 
 PointLayout lay_out(const Mpbvp& problem, std::vector<Eigen::VectorXd> points) {
@@ -38,22 +40,26 @@ MpbvpSolution unpack(const Mpbvp& problem, const PointLayout& l, const Eigen::Ve
 }
 
 bool slopes(const Mpbvp& problem, const PointLayout& l, const Eigen::VectorXd& z, std::vector<Eigen::MatrixXd>& F,
-            int* evaluations, std::string* error) {
+            int* evaluations, TaskPool* pool, std::string* error) {
   const Eigen::VectorXd P = z.tail(problem.num_parameters());
   F.resize(problem.num_phases());
-  Eigen::VectorXd f;
+  std::vector<int> first{0};  // of each phase among all points
   for (int k = 0; k < problem.num_phases(); ++k) {
-    const int d = problem.dimension(k);
-    const Eigen::Index M = l.points[k].size();
-    F[k].resize(d, M);
-    for (Eigen::Index j = 0; j < M; ++j) {
-      ++*evaluations;
-      if (!problem.rhs(k, l.points[k](j), z.segment(l.offset[k] + d * j, d), P, f, nullptr, nullptr, error))
-        return false;
-      F[k].col(j) = f;
-    }
+    F[k].resize(problem.dimension(k), l.points[k].size());
+    first.push_back(first.back() + static_cast<int>(l.points[k].size()));
   }
-  return true;
+  std::vector<Eigen::VectorXd> f(static_cast<size_t>(pool ? pool->threads() : 1));  // per worker
+  auto at_point = [&](int worker, int q, std::string* why) {
+    const int k = static_cast<int>(std::upper_bound(first.begin(), first.end(), q) - first.begin()) - 1;
+    const int d = problem.dimension(k), j = q - first[k];
+    Eigen::VectorXd& fw = f[static_cast<size_t>(worker)];
+    if (!problem.rhs(k, l.points[k](j), z.segment(l.offset[k] + d * j, d), P, fw, nullptr, nullptr, why))
+      return false;
+    F[k].col(j) = fw;
+    return true;
+  };
+  *evaluations += first.back();
+  return run_checked(pool, first.back(), at_point, error);
 }
 
 std::string point_unknown_name(const Mpbvp& problem, const PointLayout& l, int i, const char* what) {

@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "libopt/mpbvp.h"
+#include "libopt/solvers/task_pool.h"
 
 namespace libopt::collocation {
 
@@ -22,9 +23,10 @@ PointLayout lay_out(const Mpbvp& problem, std::vector<Eigen::VectorXd> points);
 Eigen::VectorXd pack(const Mpbvp& problem, const PointLayout& layout, const MpbvpSolution& s);
 // z as a solution on the layout's points.
 MpbvpSolution unpack(const Mpbvp& problem, const PointLayout& layout, const Eigen::VectorXd& z);
-// F at every point of every phase; counts the evaluations.
+// F at every point of every phase (on the pool's threads when it is set,
+// each into its own column); counts the evaluations.
 bool slopes(const Mpbvp& problem, const PointLayout& layout, const Eigen::VectorXd& z,
-            std::vector<Eigen::MatrixXd>& F, int* evaluations, std::string* error);
+            std::vector<Eigen::MatrixXd>& F, int* evaluations, TaskPool* pool, std::string* error);
 // "y[i] at node j of phase k" for unknown i (what = "node"), the
 // parameter's name beyond the points.
 std::string point_unknown_name(const Mpbvp& problem, const PointLayout& layout, int i, const char* what);

@@ -1,6 +1,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <utility>
 
 #include "collocation_system.h"
 #include "hermite.h"
@@ -20,40 +21,47 @@ constexpr double kLobattoInner = 0.32732683535398857;  // sqrt(21)/14
 // rises as intervals shrink.
 bool estimate_residuals(const Mpbvp& problem, const MpbvpSolution& s,
                         const std::vector<Eigen::MatrixXd>& F, MeshResiduals& out,
-                        int* rhs_evaluations, std::string* error) {
+                        int* rhs_evaluations, TaskPool* pool, std::string* error) {
   constexpr double eps = std::numeric_limits<double>::epsilon();
   out.interval.resize(problem.num_phases());
   out.rounding.resize(problem.num_phases());
   out.tau.resize(problem.num_phases());
-  out.max = 0.0;
-  Eigen::VectorXd f;
+  std::vector<std::pair<int, Eigen::Index>> intervals;  // (phase, interval), all phases in turn
   for (int k = 0; k < problem.num_phases(); ++k) {
-    const auto& tau = s.phases[k].tau;
-    const Eigen::Index M = tau.size();
-    out.tau[k] = tau;
+    const Eigen::Index M = s.phases[k].tau.size();
+    out.tau[k] = s.phases[k].tau;
     out.interval[k].resize(M - 1);
     out.rounding[k].resize(M - 1);
-    for (Eigen::Index i = 0; i + 1 < M; ++i) {
-      const Eigen::VectorXd ya = s.phases[k].y.col(i), yb = s.phases[k].y.col(i + 1);
-      const Eigen::VectorXd fa = F[k].col(i), fb = F[k].col(i + 1);
-      const HermiteInterval cubic{ya, yb, fa, fb, tau(i + 1) - tau(i)};
-      const Eigen::ArrayXd size = ya.array().abs() + yb.array().abs();
-      double r = 0.0, rounding = 0.0;
-      for (double sgn : {-1.0, 1.0}) {
-        const double sp = 0.5 + sgn * kLobattoInner;
-        ++*rhs_evaluations;
-        if (!problem.rhs(k, tau(i) + sp * cubic.h, cubic.value(sp), s.parameters, f, nullptr,
-                         nullptr, error))
-          return false;
-        const Eigen::ArrayXd scale = 1.0 + f.array().abs();
-        r = std::max(r, ((cubic.slope(sp) - f).array().abs() / scale).maxCoeff());
-        rounding = std::max(rounding, (eps * 6.0 * sp * (1.0 - sp) / cubic.h * size / scale).maxCoeff());
-      }
-      out.interval[k](i) = r;
-      out.rounding[k](i) = rounding;
-      out.max = std::max(out.max, r);
-    }
+    for (Eigen::Index i = 0; i + 1 < M; ++i) intervals.push_back({k, i});
   }
+  std::vector<Eigen::VectorXd> f(static_cast<size_t>(pool ? pool->threads() : 1));  // per worker
+  // Each interval's defect into its own place (on the pool's threads).
+  auto defect = [&](int worker, int g, std::string* why) {
+    const auto [k, i] = intervals[static_cast<size_t>(g)];
+    const auto& tau = s.phases[k].tau;
+    const Eigen::VectorXd ya = s.phases[k].y.col(i), yb = s.phases[k].y.col(i + 1);
+    const Eigen::VectorXd fa = F[k].col(i), fb = F[k].col(i + 1);
+    const HermiteInterval cubic{ya, yb, fa, fb, tau(i + 1) - tau(i)};
+    const Eigen::ArrayXd size = ya.array().abs() + yb.array().abs();
+    Eigen::VectorXd& fw = f[static_cast<size_t>(worker)];
+    double r = 0.0, rounding = 0.0;
+    for (double sgn : {-1.0, 1.0}) {
+      const double sp = 0.5 + sgn * kLobattoInner;
+      if (!problem.rhs(k, tau(i) + sp * cubic.h, cubic.value(sp), s.parameters, fw, nullptr, nullptr, why))
+        return false;
+      const Eigen::ArrayXd scale = 1.0 + fw.array().abs();
+      r = std::max(r, ((cubic.slope(sp) - fw).array().abs() / scale).maxCoeff());
+      rounding = std::max(rounding, (eps * 6.0 * sp * (1.0 - sp) / cubic.h * size / scale).maxCoeff());
+    }
+    out.interval[k](i) = r;
+    out.rounding[k](i) = rounding;
+    return true;
+  };
+  *rhs_evaluations += 2 * static_cast<int>(intervals.size());
+  if (!run_checked(pool, static_cast<int>(intervals.size()), defect, error)) return false;
+  out.max = 0.0;
+  for (const Eigen::VectorXd& r : out.interval)
+    for (double v : r) out.max = std::max(out.max, v);
   return true;
 }
 
@@ -165,15 +173,15 @@ int count_points(const std::vector<Eigen::VectorXd>& meshes) {
 // The three-stage formula with the midpoint eliminated (bvp4c).
 class SimpsonPass final : public MeshPass {
  public:
-  SimpsonPass(const Mpbvp& problem, const std::vector<Eigen::VectorXd>& meshes)
-      : problem_(problem), system_(problem, meshes) {}
+  SimpsonPass(const Mpbvp& problem, const std::vector<Eigen::VectorXd>& meshes, TaskPool* pool)
+      : problem_(problem), system_(problem, meshes, pool) {}
   NewtonSystem& system() override { return system_; }
   Eigen::VectorXd pack(const MpbvpSolution& s) const override { return system_.pack(s); }
   MpbvpSolution unpack(const Eigen::VectorXd& z) const override { return system_.unpack(z); }
   bool residuals(const Eigen::VectorXd& z, MeshResiduals& out, std::string* error) override {
     solution_ = system_.unpack(z);
     return system_.node_slopes(z, F_, error) &&
-           estimate_residuals(problem_, solution_, F_, out, &evaluations_, error);
+           estimate_residuals(problem_, solution_, F_, out, &evaluations_, system_.pool(), error);
   }
   std::vector<Eigen::VectorXd> refine(const MeshResiduals& res, const MeshResiduals* previous,
                                       double tol) const override {
@@ -195,8 +203,9 @@ class SimpsonPass final : public MeshPass {
 
 }  // namespace
 
-std::unique_ptr<MeshPass> make_simpson_pass(const Mpbvp& problem, const std::vector<Eigen::VectorXd>& meshes) {
-  return std::make_unique<SimpsonPass>(problem, meshes);
+std::unique_ptr<MeshPass> make_simpson_pass(const Mpbvp& problem, const std::vector<Eigen::VectorXd>& meshes,
+                                            TaskPool* pool) {
+  return std::make_unique<SimpsonPass>(problem, meshes, pool);
 }
 
 }  // namespace libopt::collocation

@@ -1,5 +1,6 @@
 #include <algorithm>
 #include <cmath>
+#include <utility>
 
 #include "mesh_pass.h"
 #include "stage_system.h"
@@ -14,8 +15,12 @@ namespace {
 // 20 % margin), which saves passes without overshooting far.
 class StagePass final : public MeshPass {
  public:
-  StagePass(const Mpbvp& problem, const LobattoTableau& tableau, const std::vector<Eigen::VectorXd>& meshes)
-      : problem_(problem), tableau_(tableau), system_(problem, tableau, meshes) {}
+  StagePass(const Mpbvp& problem, const LobattoTableau& tableau, const std::vector<Eigen::VectorXd>& meshes,
+            TaskPool* pool)
+      : problem_(problem), tableau_(tableau), system_(problem, tableau, meshes, pool) {
+    for (int k = 0; k < problem.num_phases(); ++k)
+      for (Eigen::Index i = 0; i + 1 < meshes[k].size(); ++i) intervals_.push_back({k, i});
+  }
   NewtonSystem& system() override { return system_; }
   Eigen::VectorXd pack(const MpbvpSolution& s) const override { return system_.pack(s); }
   MpbvpSolution unpack(const Eigen::VectorXd& z) const override { return system_.unpack(z); }
@@ -24,24 +29,29 @@ class StagePass final : public MeshPass {
     const int s = tableau_.stages();
     const Eigen::VectorXd P = z.tail(problem_.num_parameters());
     out.interval.resize(problem_.num_phases());
-    out.max = 0.0;
-    Eigen::VectorXd u, du, f;
-    for (int k = 0; k < problem_.num_phases(); ++k) {
+    for (int k = 0; k < problem_.num_phases(); ++k) out.interval[k].resize(system_.meshes()[k].size() - 1);
+    TaskPool* pool = system_.pool();
+    std::vector<Scratch> scratch(static_cast<size_t>(pool ? pool->threads() : 1));  // per worker
+    // Each interval's defect into its own place (on the pool's threads).
+    auto defect = [&](int worker, int g, std::string* why) {
+      const auto [k, i] = intervals_[static_cast<size_t>(g)];
       const Eigen::VectorXd& t = system_.meshes()[k];
-      out.interval[k].resize(t.size() - 1);
-      for (Eigen::Index i = 0; i + 1 < t.size(); ++i) {
-        double r = 0.0;
-        for (int l = 0; l + 1 < s; ++l) {
-          const double theta = 0.5 * (tableau_.nodes()(l) + tableau_.nodes()(l + 1));
-          system_.polynomial(k, i, theta, z, F_, &u, &du);
-          ++evaluations_;
-          if (!problem_.rhs(k, t(i) + theta * (t(i + 1) - t(i)), u, P, f, nullptr, nullptr, error)) return false;
-          r = std::max(r, ((du - f).array().abs() / (1.0 + f.array().abs())).maxCoeff());
-        }
-        out.interval[k](i) = r;
-        out.max = std::max(out.max, r);
+      Scratch& w = scratch[static_cast<size_t>(worker)];
+      double r = 0.0;
+      for (int l = 0; l + 1 < s; ++l) {
+        const double theta = 0.5 * (tableau_.nodes()(l) + tableau_.nodes()(l + 1));
+        system_.polynomial(k, i, theta, z, F_, &w.u, &w.du);
+        if (!problem_.rhs(k, t(i) + theta * (t(i + 1) - t(i)), w.u, P, w.f, nullptr, nullptr, why)) return false;
+        r = std::max(r, ((w.du - w.f).array().abs() / (1.0 + w.f.array().abs())).maxCoeff());
       }
-    }
+      out.interval[k](i) = r;
+      return true;
+    };
+    evaluations_ += static_cast<int>(intervals_.size()) * (s - 1);
+    if (!run_checked(pool, static_cast<int>(intervals_.size()), defect, error)) return false;
+    out.max = 0.0;
+    for (const Eigen::VectorXd& r : out.interval)
+      for (double v : r) out.max = std::max(out.max, v);
     return true;
   }
   std::vector<Eigen::VectorXd> refine(const MeshResiduals& res, const MeshResiduals*, double tol) const override {
@@ -90,7 +100,11 @@ class StagePass final : public MeshPass {
  private:
   const Mpbvp& problem_;
   const LobattoTableau& tableau_;
+  struct Scratch {
+    Eigen::VectorXd u, du, f;
+  };
   StageSystem system_;
+  std::vector<std::pair<int, Eigen::Index>> intervals_;  // (phase, interval), all phases in turn
   std::vector<Eigen::MatrixXd> F_;
   int evaluations_ = 0;
 };
@@ -98,8 +112,8 @@ class StagePass final : public MeshPass {
 }  // namespace
 
 std::unique_ptr<MeshPass> make_stage_pass(const Mpbvp& problem, const LobattoTableau& tableau,
-                                          const std::vector<Eigen::VectorXd>& meshes) {
-  return std::make_unique<StagePass>(problem, tableau, meshes);
+                                          const std::vector<Eigen::VectorXd>& meshes, TaskPool* pool) {
+  return std::make_unique<StagePass>(problem, tableau, meshes, pool);
 }
 
 }  // namespace libopt::collocation

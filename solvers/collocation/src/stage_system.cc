@@ -1,5 +1,7 @@
 #include "stage_system.h"
 
+#include <algorithm>
+
 namespace libopt::collocation {
 
 Eigen::VectorXd stage_points(const LobattoTableau& tableau, const Eigen::VectorXd& t) {
@@ -12,21 +14,27 @@ Eigen::VectorXd stage_points(const LobattoTableau& tableau, const Eigen::VectorX
   return p;
 }
 
-StageSystem::StageSystem(const Mpbvp& problem, const LobattoTableau& tableau, std::vector<Eigen::VectorXd> meshes)
-    : problem_(problem), tableau_(tableau), meshes_(std::move(meshes)) {
+StageSystem::StageSystem(const Mpbvp& problem, const LobattoTableau& tableau, std::vector<Eigen::VectorXd> meshes,
+                         TaskPool* pool)
+    : problem_(problem), tableau_(tableau), meshes_(std::move(meshes)), pool_(pool) {
   const int s = tableau_.stages();
   int off = 0, rows = 0;
+  first_point_.push_back(0);
   for (int k = 0; k < problem.num_phases(); ++k) {
     Eigen::VectorXd p = stage_points(tableau_, meshes_[k]);
     offset_.push_back(off);
     off += problem.dimension(k) * static_cast<int>(p.size());
     rows += problem.dimension(k) * static_cast<int>(p.size() - 1);
+    first_point_.push_back(first_point_.back() + static_cast<int>(p.size()));
     points_.push_back(std::move(p));
   }
   p_offset_ = off;
   size_ = off + problem.num_parameters();
   boundary_offset_ = rows;
   layout_ = lay_out(problem, points_);
+  f_.resize(static_cast<size_t>(first_point_.back()));
+  f_y_.resize(f_.size());
+  f_p_.resize(f_.size());
   // The Jacobian's blocks, in the order evaluate() fills them.
   structure_ = BlockSparseMatrix(size_);
   const int np = problem.num_parameters(), nb = problem.num_boundary_conditions();
@@ -39,16 +47,18 @@ StageSystem::StageSystem(const Mpbvp& problem, const LobattoTableau& tableau, st
     }
     structure_.reserve(blocks + 1, values + static_cast<size_t>(nb) * np);
   }
-  int row = 0;
+  int row = 0, block = 0;
   for (int k = 0; k < problem.num_phases(); ++k) {
     const int d = problem.dimension(k);
     for (Eigen::Index i = 0; i + 1 < meshes_[k].size(); ++i) {
+      intervals_.push_back({k, static_cast<int>(i), row, block});
       const int first = static_cast<int>(i) * (s - 1);
       for (int j = 1; j < s; ++j) {
         for (int l = 0; l < s; ++l) structure_.add_block(row + (j - 1) * d, offset_[k] + d * (first + l), d, d);
         if (np > 0) structure_.add_block(row + (j - 1) * d, p_offset_, d, np);
       }
       row += (s - 1) * d;
+      block += (s - 1) * (s + (np > 0));
     }
   }
   for (int k = 0; k < problem.num_phases(); ++k) {
@@ -85,7 +95,7 @@ bool StageSystem::block_jacobian(const Eigen::VectorXd& z, Eigen::VectorXd& R, B
 }
 
 bool StageSystem::slopes(const Eigen::VectorXd& z, std::vector<Eigen::MatrixXd>& F, std::string* error) {
-  return collocation::slopes(problem_, layout_, z, F, &rhs_evaluations_, error);
+  return collocation::slopes(problem_, layout_, z, F, &rhs_evaluations_, pool_, error);
 }
 
 void StageSystem::polynomial(int k, Eigen::Index i, double theta, const Eigen::VectorXd& z,
@@ -102,81 +112,89 @@ void StageSystem::polynomial(int k, Eigen::Index i, double theta, const Eigen::V
 bool StageSystem::evaluate(const Eigen::VectorXd& z, Eigen::VectorXd& R, BlockSparseMatrix* J,
                            std::string* error) {
   const bool jac = J != nullptr;
-  int block_id = 0;  // the blocks in the constructor's order
-  // A block the problem leaves empty (no dependence) stays zero.
-  auto put = [&](const Eigen::MatrixXd& block) {
-    const int id = block_id++;
-    if (block.size() == 0) return true;
-    Eigen::Map<Eigen::MatrixXd> to = J->block(id);
-    if (block.rows() == to.rows() && block.cols() == to.cols()) {
-      to = block;
-      return true;
-    }
-    if (error) *error = "a Jacobian block of the problem has the wrong shape";
-    return false;
-  };
-  const int N = problem_.num_phases(), np = problem_.num_parameters(), s = tableau_.stages();
-  const Eigen::MatrixXd& a = tableau_.a();
+  const int N = problem_.num_phases(), np = problem_.num_parameters();
   const Eigen::VectorXd P = z.tail(np);
   R.resize(size_);
-  int row = 0;
+  // Every point's F (each point once: an interval end serves both
+  // intervals), then every interval's equations from them.
+  auto at_point = [&](int, int q, std::string* why) {
+    const int k = static_cast<int>(std::upper_bound(first_point_.begin(), first_point_.end(), q) -
+                                   first_point_.begin()) - 1;
+    const int d = problem_.dimension(k), j = q - first_point_[k];
+    return problem_.rhs(k, points_[k](j), z.segment(offset_[k] + d * j, d), P, f_[q], jac ? &f_y_[q] : nullptr,
+                        jac ? &f_p_[q] : nullptr, why);
+  };
+  rhs_evaluations_ += first_point_.back();
+  if (!run_checked(pool_, first_point_.back(), at_point, error)) return false;
+  auto in_interval = [&](int, int g, std::string* why) { return assemble(intervals_[g], z, R, J, why); };
+  if (!run_checked(pool_, static_cast<int>(intervals_.size()), in_interval, error)) return false;
   std::vector<Eigen::VectorXd> ya(N), yb(N);
-  std::vector<Eigen::VectorXd> f(s);
-  std::vector<Eigen::MatrixXd> Jy(s), Jp(s);
-  Eigen::MatrixXd block;
   for (int k = 0; k < N; ++k) {
     const int d = problem_.dimension(k);
-    const Eigen::VectorXd& t = meshes_[k];
-    const Eigen::VectorXd& tau = points_[k];
-    auto y = [&](Eigen::Index j) { return z.segment(offset_[k] + d * j, d); };
-    ya[k] = y(0);
-    yb[k] = y(tau.size() - 1);
-    ++rhs_evaluations_;
-    if (!problem_.rhs(k, tau(0), y(0), P, f[0], jac ? &Jy[0] : nullptr, jac ? &Jp[0] : nullptr, error))
-      return false;
-    for (Eigen::Index i = 0; i + 1 < t.size(); ++i) {
-      const double h = t(i + 1) - t(i);
-      const Eigen::Index first = i * (s - 1);
-      for (int l = 1; l < s; ++l) {
-        ++rhs_evaluations_;
-        if (!problem_.rhs(k, tau(first + l), y(first + l), P, f[l], jac ? &Jy[l] : nullptr,
-                          jac ? &Jp[l] : nullptr, error))
-          return false;
-      }
-      for (int j = 1; j < s; ++j) {
-        Eigen::VectorXd r = y(first + j) - y(first);
-        for (int l = 0; l < s; ++l) r -= h * a(j, l) * f[l];
-        R.segment(row + (j - 1) * d, d) = r;
-        if (!jac) continue;
-        for (int l = 0; l < s; ++l) {
-          block = -h * a(j, l) * Jy[l];
-          if (l == j) block.diagonal().array() += 1.0;
-          if (l == 0) block.diagonal().array() -= 1.0;
-          if (!put(block)) return false;
-        }
-        if (np > 0) {
-          block = Eigen::MatrixXd::Zero(d, np);
-          for (int l = 0; l < s; ++l) block -= h * a(j, l) * Jp[l];
-          if (!put(block)) return false;
-        }
-      }
-      row += (s - 1) * d;
-      f[0].swap(f[s - 1]);
-      if (jac) {
-        Jy[0].swap(Jy[s - 1]);
-        Jp[0].swap(Jp[s - 1]);
-      }
-    }
+    ya[k] = z.segment(offset_[k], d);
+    yb[k] = z.segment(offset_[k] + d * static_cast<int>(points_[k].size() - 1), d);
   }
   Eigen::VectorXd g;
   BoundaryJacobian bj;
   if (!problem_.boundary(ya, yb, P, g, jac ? &bj : nullptr, error)) return false;
-  R.segment(row, g.size()) = g;
-  if (jac) {
-    for (int k = 0; k < N; ++k) {
-      if (!put(bj.d_start[k]) || !put(bj.d_end[k])) return false;
+  R.segment(boundary_offset_, g.size()) = g;
+  if (!jac) return true;
+  // The boundary blocks follow the intervals' (the constructor's order).
+  int id = intervals_.empty() ? 0 : intervals_.back().block + (tableau_.stages() - 1) * (tableau_.stages() + (np > 0));
+  auto put = [&](const Eigen::MatrixXd& block) {
+    Eigen::Map<Eigen::MatrixXd> to = J->block(id++);
+    if (block.size() == 0) return true;  // no dependence: stays zero
+    if (block.rows() == to.rows() && block.cols() == to.cols()) {
+      to = block;
+      return true;
     }
-    if (np > 0 && !put(bj.d_parameters)) return false;
+    if (error) *error = "a boundary Jacobian block of the problem has the wrong shape";
+    return false;
+  };
+  for (int k = 0; k < N; ++k)
+    if (!put(bj.d_start[k]) || !put(bj.d_end[k])) return false;
+  return np == 0 || put(bj.d_parameters);
+}
+
+bool StageSystem::assemble(const Interval& in, const Eigen::VectorXd& z, Eigen::VectorXd& R, BlockSparseMatrix* J,
+                           std::string* error) const {
+  const int k = in.phase, d = problem_.dimension(k), s = tableau_.stages(), np = problem_.num_parameters();
+  const Eigen::MatrixXd& a = tableau_.a();
+  const double h = meshes_[k](in.index + 1) - meshes_[k](in.index);
+  const int first = in.index * (s - 1);     // its first point in the phase
+  const int q = first_point_[k] + first;    // and among all points
+  auto y = [&](int l) { return z.segment(offset_[k] + d * (first + l), d); };
+  auto shape = [&](const Eigen::MatrixXd& m, int cols) {
+    if (m.rows() == d && m.cols() == cols) return true;
+    *error = "a Jacobian block of the problem has the wrong shape";
+    return false;
+  };
+  int id = in.block;
+  for (int j = 1; j < s; ++j) {
+    auto r = R.segment(in.row + (j - 1) * d, d);
+    r = y(j) - y(0);
+    for (int l = 0; l < s; ++l) r -= h * a(j, l) * f_[q + l];
+    if (!J) continue;
+    for (int l = 0; l < s; ++l) {
+      const Eigen::MatrixXd& f_y = f_y_[q + l];
+      Eigen::Map<Eigen::MatrixXd> to = J->block(id++);
+      if (f_y.size() == 0) {  // no dependence on y
+        to.setZero();
+      } else {
+        if (!shape(f_y, d)) return false;
+        to = -h * a(j, l) * f_y;
+      }
+      if (l == j) to.diagonal().array() += 1.0;
+      if (l == 0) to.diagonal().array() -= 1.0;
+    }
+    if (np > 0) {
+      Eigen::Map<Eigen::MatrixXd> to = J->block(id++);
+      to.setZero();
+      for (int l = 0; l < s; ++l) {
+        if (!shape(f_p_[q + l], np)) return false;
+        to -= h * a(j, l) * f_p_[q + l];
+      }
+    }
   }
   return true;
 }

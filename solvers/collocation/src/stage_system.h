@@ -7,12 +7,15 @@
 // nodes) and slopes F_l = F(τ_i + c_l h, Y_l):
 //   Y_j − Y_0 − h Σ_l a_jl F_l = 0,   j = 1 … s−1,
 // then the boundary residual g. The Jacobian is block-banded: each
-// interval's rows touch only its own s points and P.
+// interval's rows touch only its own s points and P. With a TaskPool, the
+// points' right-hand sides and the intervals' rows are evaluated on its
+// threads, each into its own place: the same values for any thread count.
 #include <string>
 #include <vector>
 
 #include "libopt/mpbvp.h"
 #include "libopt/solvers/newton.h"
+#include "libopt/solvers/task_pool.h"
 #include "lobatto.h"
 #include "point_values.h"
 
@@ -23,8 +26,10 @@ Eigen::VectorXd stage_points(const LobattoTableau& tableau, const Eigen::VectorX
 
 class StageSystem final : public NewtonSystem {
  public:
-  // meshes: the interval ends of each phase (τ from 0 to 1).
-  StageSystem(const Mpbvp& problem, const LobattoTableau& tableau, std::vector<Eigen::VectorXd> meshes);
+  // meshes: the interval ends of each phase (τ from 0 to 1). pool: where
+  // to evaluate (null: on the calling thread).
+  StageSystem(const Mpbvp& problem, const LobattoTableau& tableau, std::vector<Eigen::VectorXd> meshes,
+              TaskPool* pool = nullptr);
   int size() const override { return size_; }
   bool residual(const Eigen::VectorXd& z, Eigen::VectorXd& R, std::string* error) override;
   bool jacobian(const Eigen::VectorXd& z, Eigen::VectorXd& R, Eigen::SparseMatrix<double>& J,
@@ -53,10 +58,20 @@ class StageSystem final : public NewtonSystem {
                   const std::vector<Eigen::MatrixXd>& F, Eigen::VectorXd* u, Eigen::VectorXd* du) const;
   const std::vector<Eigen::VectorXd>& meshes() const { return meshes_; }
   int rhs_evaluations() const { return rhs_evaluations_; }
+  TaskPool* pool() const { return pool_; }
 
  private:
+  // An interval of the mesh, all phases in turn.
+  struct Interval {
+    int phase, index;  // of the interval within its phase
+    int row;           // its first stage equation
+    int block;         // its first block in structure_
+  };
   // R, and when J is set (holding the structure, values zero) its values.
   bool evaluate(const Eigen::VectorXd& z, Eigen::VectorXd& R, BlockSparseMatrix* J, std::string* error);
+  // The stage equations of one interval from the points' F (and ∂F).
+  bool assemble(const Interval& in, const Eigen::VectorXd& z, Eigen::VectorXd& R, BlockSparseMatrix* J,
+                std::string* error) const;
   const Mpbvp& problem_;
   const LobattoTableau& tableau_;
   std::vector<Eigen::VectorXd> meshes_, points_;
@@ -65,6 +80,13 @@ class StageSystem final : public NewtonSystem {
   int p_offset_ = 0, boundary_offset_ = 0, size_ = 0;
   int rhs_evaluations_ = 0;
   BlockSparseMatrix structure_;  // the Jacobian's blocks, values zero
+  TaskPool* pool_;
+  std::vector<Interval> intervals_;
+  std::vector<int> first_point_;  // of each phase among all points
+  // F, ∂F/∂y and ∂F/∂P at every point, all phases in turn (kept between
+  // evaluations: no allocation once sized).
+  std::vector<Eigen::VectorXd> f_;
+  std::vector<Eigen::MatrixXd> f_y_, f_p_;
 };
 
 }  // namespace libopt::collocation

@@ -7,6 +7,8 @@
 
 #include <Eigen/LU>
 
+#include "libopt/solvers/task_pool.h"
+
 namespace libopt {
 
 struct CondensedLu::Impl {
@@ -28,6 +30,7 @@ struct CondensedLu::Impl {
     Eigen::MatrixXd A_ll, A_lg, A_gl, X, W, Wt, update;
     bool by_rows = false;  // W, not X
     Eigen::PartialPivLU<Eigen::MatrixXd> lu;
+    mutable Eigen::VectorXd y, t, x_g;  // a solve's scratch (solve is not re-entrant)
   };
   std::vector<Piece> pieces;
   // Where a matrix block goes: S, its local block's A_ll, A_lg (local rows,
@@ -255,7 +258,7 @@ void CondensedLu::analyze(const BlockSparseMatrix& a) {
   message_.clear();
 }
 
-bool CondensedLu::factorize(const BlockSparseMatrix& a) {
+bool CondensedLu::factorize(const BlockSparseMatrix& a, TaskPool* pool) {
   Impl& d = *impl_;
   if (!a.same_structure(d.n, d.analysed)) analyze(a);
   if (!d.valid) return false;  // message_ says why
@@ -284,12 +287,13 @@ bool CondensedLu::factorize(const BlockSparseMatrix& a) {
       for (int i = 0; i < b.rows; ++i) column[i] += v[i + b.rows * j];
     }
   }
-  for (Impl::Piece& p : d.pieces) {
+  auto eliminate = [&](int, int b, std::string* why) {
+    Impl::Piece& p = d.pieces[static_cast<size_t>(b)];
     p.lu.compute(p.A_ll);
     // PartialPivLU does not report singularity: check the pivots.
     const auto pivots = p.lu.matrixLU().diagonal().cwiseAbs();
     if (!(pivots.minCoeff() > 1e-14 * std::max(1.0, pivots.maxCoeff()))) {
-      message_ = "a condensed block is singular to working precision";
+      *why = "a condensed block is singular to working precision";
       return false;
     }
     p.by_rows = p.A_gl.rows() < p.A_lg.cols();
@@ -301,8 +305,12 @@ bool CondensedLu::factorize(const BlockSparseMatrix& a) {
       p.X = p.lu.solve(p.A_lg);
       p.update.noalias() = p.A_gl * p.X;
     }
+    return true;
+  };
+  if (!run_checked(pool, static_cast<int>(d.pieces.size()), eliminate, &message_)) return false;
+  // Neighbouring blocks' updates meet in S: summed here, in block order.
+  for (const Impl::Piece& p : d.pieces)
     for (Eigen::Index i = 0; i < p.update.size(); ++i) S[p.slots[i]] -= p.update.data()[i];
-  }
   if (!d.sparse.factorize(d.S)) {
     message_ = d.sparse.message();
     return false;
@@ -311,39 +319,42 @@ bool CondensedLu::factorize(const BlockSparseMatrix& a) {
   return true;
 }
 
-Eigen::VectorXd CondensedLu::solve(const Eigen::VectorXd& rhs) const {
+Eigen::VectorXd CondensedLu::solve(const Eigen::VectorXd& rhs, TaskPool* pool) const {
   const Impl& d = *impl_;
   Eigen::VectorXd g(d.m);
   for (int i = 0; i < d.m; ++i) g(i) = rhs(d.coupled_row[i]);
-  // y = A_ll⁻¹ b_l (kept for the back substitution through X), and
-  // g = b_g − A_gl A_ll⁻¹ b_l.
-  std::vector<Eigen::VectorXd> y(d.blocks.size());
-  for (size_t b = 0; b < d.blocks.size(); ++b) {
-    const Impl::Piece& p = d.pieces[b];
+  // Per block, y = A_ll⁻¹ b_l (kept for the back substitution through X)
+  // and t = A_gl A_ll⁻¹ b_l; then g = b_g − Σ t in block order.
+  auto forward = [&](int, int b, std::string*) {
+    const Impl::Piece& p = d.pieces[static_cast<size_t>(b)];
     const auto local = rhs.segment(d.blocks[b].first_equation, d.blocks[b].size);
-    Eigen::VectorXd t;
     if (p.by_rows) {
-      t.noalias() = p.W * local;
+      p.t.noalias() = p.W * local;
     } else {
-      y[b] = p.lu.solve(local);
-      t.noalias() = p.A_gl * y[b];
+      p.y = p.lu.solve(local);
+      p.t.noalias() = p.A_gl * p.y;
     }
-    for (size_t i = 0; i < p.rows.size(); ++i) g(p.rows[i]) -= t(static_cast<Eigen::Index>(i));
-  }
+    return true;
+  };
+  run_checked(pool, static_cast<int>(d.pieces.size()), forward, nullptr);
+  for (const Impl::Piece& p : d.pieces)
+    for (size_t i = 0; i < p.rows.size(); ++i) g(p.rows[i]) -= p.t(static_cast<Eigen::Index>(i));
   const Eigen::VectorXd xg = d.sparse.solve(g);
   Eigen::VectorXd x(d.n);
   for (int i = 0; i < d.m; ++i) x(d.coupled_col[i]) = xg(i);
-  for (size_t b = 0; b < d.blocks.size(); ++b) {
-    const Impl::Piece& p = d.pieces[b];
-    Eigen::VectorXd xc(static_cast<Eigen::Index>(p.cols.size()));
-    for (size_t j = 0; j < p.cols.size(); ++j) xc(static_cast<Eigen::Index>(j)) = xg(p.cols[j]);
-    // x_l = A_ll⁻¹ (b_l − A_lg x_g)
+  // x_l = A_ll⁻¹ (b_l − A_lg x_g), each block into its own unknowns.
+  auto back = [&](int, int b, std::string*) {
+    const Impl::Piece& p = d.pieces[static_cast<size_t>(b)];
+    const LocalBlock& l = d.blocks[static_cast<size_t>(b)];
+    p.x_g.resize(static_cast<Eigen::Index>(p.cols.size()));
+    for (size_t j = 0; j < p.cols.size(); ++j) p.x_g(static_cast<Eigen::Index>(j)) = xg(p.cols[j]);
     if (p.by_rows)
-      x.segment(d.blocks[b].first_unknown, d.blocks[b].size) =
-          p.lu.solve(rhs.segment(d.blocks[b].first_equation, d.blocks[b].size) - p.A_lg * xc);
+      x.segment(l.first_unknown, l.size) = p.lu.solve(rhs.segment(l.first_equation, l.size) - p.A_lg * p.x_g);
     else
-      x.segment(d.blocks[b].first_unknown, d.blocks[b].size) = y[b] - p.X * xc;
-  }
+      x.segment(l.first_unknown, l.size) = p.y - p.X * p.x_g;
+    return true;
+  };
+  run_checked(pool, static_cast<int>(d.pieces.size()), back, nullptr);
   return x;
 }
 

@@ -51,7 +51,8 @@ double damping_estimate(const Eigen::VectorXd& dz, const Eigen::VectorXd& simpli
 // those blocks condensed (a changed structure is analysed again there).
 class Linearisation {
  public:
-  Linearisation(const NewtonSystem& system, SparseLuBackend backend) : sparse_(backend) {
+  Linearisation(const NewtonSystem& system, SparseLuBackend backend, TaskPool* pool)
+      : sparse_(backend), pool_(pool) {
     std::vector<LocalBlock> blocks = system.local_blocks();
     if (!blocks.empty()) condensed_ = std::make_unique<CondensedLu>(std::move(blocks), backend);
   }
@@ -59,7 +60,7 @@ class Linearisation {
     return condensed_ ? system.block_jacobian(z, F, blocks_, error) : system.jacobian(z, F, J_, error);
   }
   bool factorize() {
-    if (condensed_) return condensed_->factorize(blocks_);
+    if (condensed_) return condensed_->factorize(blocks_, pool_);
     J_.makeCompressed();
     // Symbolic analysis only when the sparsity pattern changed (compared in
     // place: a copy per step would allocate and free megabytes on fine meshes).
@@ -75,7 +76,7 @@ class Linearisation {
     }
     return sparse_.factorize(J_);
   }
-  Eigen::VectorXd solve(const Eigen::VectorXd& b) const { return condensed_ ? condensed_->solve(b) : sparse_.solve(b); }
+  Eigen::VectorXd solve(const Eigen::VectorXd& b) const { return condensed_ ? condensed_->solve(b, pool_) : sparse_.solve(b); }
   const std::string& message() const { return condensed_ ? condensed_->message() : sparse_.message(); }
 
  private:
@@ -84,6 +85,7 @@ class Linearisation {
   std::vector<int> pattern_outer_, pattern_inner_;
   std::unique_ptr<CondensedLu> condensed_;
   BlockSparseMatrix blocks_;
+  TaskPool* pool_;  // for the condensation; may be null
 };
 
 std::string format(const char* fmt, double a, double b, double c) {
@@ -94,7 +96,8 @@ std::string format(const char* fmt, double a, double b, double c) {
 
 }  // namespace
 
-NewtonSummary solve_newton(NewtonSystem& system, Eigen::VectorXd& z, const NewtonOptions& options) {
+NewtonSummary solve_newton(NewtonSystem& system, Eigen::VectorXd& z, const NewtonOptions& options,
+                           TaskPool* pool) {
   NewtonSummary s;
   const int n = system.size();
   if (z.size() != n) {
@@ -108,7 +111,7 @@ NewtonSummary solve_newton(NewtonSystem& system, Eigen::VectorXd& z, const Newto
     s.message = "start vector contains NaN or Inf";
     return s;
   }
-  Linearisation lu(system, options.linear_solver);
+  Linearisation lu(system, options.linear_solver, pool);
   Eigen::VectorXd F, F_trial;
   std::string error;
   double damping = 1.0;

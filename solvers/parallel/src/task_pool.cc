@@ -1,8 +1,30 @@
 #include "libopt/solvers/task_pool.h"
 
 #include <algorithm>
+#include <chrono>
 
 namespace libopt {
+namespace {
+
+// Before sleeping on a condition variable, a worker waiting for the next
+// run and the caller waiting for the workers poll (yielding the core to
+// any other thread that wants it) for this long: a solver's runs come a
+// few tens of microseconds apart (collocation's Newton steps: residuals,
+// Jacobians, condensation), and a wake-up through the kernel costs about
+// as much as the work it would hand over.
+constexpr std::chrono::microseconds kPollFor{200};
+
+template <class Ready>
+bool poll(Ready ready) {
+  const auto until = std::chrono::steady_clock::now() + kPollFor;
+  for (int i = 0;; ++i) {
+    if (ready()) return true;
+    if ((i & 15) == 15 && std::chrono::steady_clock::now() > until) return false;
+    std::this_thread::yield();
+  }
+}
+
+}  // namespace
 
 TaskPool::TaskPool(int threads) {
   for (int w = 1; w < threads; ++w) workers_.emplace_back([this, w] { work(w); });
@@ -11,7 +33,7 @@ TaskPool::TaskPool(int threads) {
 TaskPool::~TaskPool() {
   {
     std::lock_guard<std::mutex> lock(mutex_);
-    stop_ = true;
+    stop_.store(true);
   }
   wake_.notify_all();
   for (auto& t : workers_) t.join();
@@ -33,16 +55,19 @@ void TaskPool::drain(int worker) {
 void TaskPool::work(int worker) {
   unsigned seen = 0;
   for (;;) {
-    {
+    // The run's task_, call_ and count_ are written before generation_
+    // (under mutex_); its acquiring load makes them visible.
+    auto ready = [&] { return stop_.load() || generation_.load(std::memory_order_acquire) != seen; };
+    if (!poll(ready)) {
       std::unique_lock<std::mutex> lock(mutex_);
-      wake_.wait(lock, [&] { return stop_ || generation_ != seen; });
-      if (stop_) return;
-      seen = generation_;
+      wake_.wait(lock, ready);
     }
+    if (stop_) return;
+    seen = generation_.load(std::memory_order_acquire);
     drain(worker);
-    {
-      std::lock_guard<std::mutex> lock(mutex_);
-      if (--busy_ == 0) done_.notify_one();
+    if (busy_.fetch_sub(1) == 1) {
+      std::lock_guard<std::mutex> lock(mutex_);  // the caller checks busy_ under it before sleeping
+      done_.notify_one();
     }
   }
 }
@@ -64,13 +89,16 @@ void TaskPool::run_erased(int count, void* task, Call call) {
       call_ = call;
       count_ = count;
       next_.store(0);
-      busy_ = static_cast<int>(workers_.size());
-      ++generation_;
+      busy_.store(static_cast<int>(workers_.size()));
+      generation_.fetch_add(1, std::memory_order_release);
     }
     wake_.notify_all();
     drain(0);
-    std::unique_lock<std::mutex> lock(mutex_);
-    done_.wait(lock, [&] { return busy_ == 0; });
+    auto finished = [&] { return busy_.load() == 0; };
+    if (!poll(finished)) {
+      std::unique_lock<std::mutex> lock(mutex_);
+      done_.wait(lock, finished);
+    }
     task_ = nullptr;
   }
   for (auto& e : errors_)

@@ -65,6 +65,22 @@ TEST_CASE("NaN from the dynamics gives nan_detected naming where") {
   CHECK_THAT(r.summary.message, Catch::Contains("NaN"));
 }
 
+TEST_CASE("NaN from the dynamics names the same point on 1 and 2 threads") {
+  // About half the points fail; the first of them in the mesh is named,
+  // whichever thread met it first.
+  const CollocationScheme scheme = GENERATE(CollocationScheme::kHermiteSimpson, CollocationScheme::kLobatto5);
+  IndirectMpbvp bvp(problem<BreaksDown>({1.0}));
+  CollocationOptions options;
+  options.scheme = scheme;
+  const CollocationResult one = solve_collocation(bvp, guess(bvp, 1.0), options);
+  options.threads = 2;
+  const CollocationResult two = solve_collocation(bvp, guess(bvp, 1.0), options);
+  INFO(one.summary.message);
+  CHECK(one.summary.status == Status::kNanDetected);
+  CHECK(two.summary.status == one.summary.status);
+  CHECK(two.summary.message == one.summary.message);
+}
+
 TEST_CASE("contradictory boundary conditions fail with a status, not a crash") {
   IndirectMpbvp bvp(problem<testing::EnergyIntegrator>({1.0, 2.0}));  // x(1) = 1 and x(1) = 2
   const CollocationResult r = solve_collocation(bvp, guess(bvp, 1.5));

@@ -8,6 +8,7 @@
 #include <Eigen/Dense>
 
 #include "libopt/solvers/condensed_lu.h"
+#include "libopt/solvers/task_pool.h"
 
 using namespace libopt;
 
@@ -83,6 +84,32 @@ TEST_CASE("condensed LU: the block-eliminated solve matches the dense solve") {
     REQUIRE(lu.factorize(twice));
     CHECK((lu.solve(b) - 0.5 * exact).cwiseAbs().maxCoeff() < 1e-12 * scale(exact));
   }
+}
+
+TEST_CASE("condensed LU on a pool: the same factors and solutions, bit for bit, as on one thread") {
+  const Blocked m = make_blocked(25, 11);
+  const BlockSparseMatrix a = m.matrix();
+  const Eigen::VectorXd b = Eigen::VectorXd::LinSpaced(m.dense.rows(), 2.0, -3.0);
+  CondensedLu alone(m.blocks, SparseLuBackend::kKlu);
+  REQUIRE(alone.factorize(a));
+  const Eigen::VectorXd x = alone.solve(b);
+  CHECK((x - m.dense.fullPivLu().solve(b)).cwiseAbs().maxCoeff() < 1e-12 * scale(x));
+  for (int threads : {2, 3}) {
+    TaskPool pool(threads);
+    CondensedLu shared(m.blocks, SparseLuBackend::kKlu);
+    for (int repeat = 0; repeat < 3; ++repeat) {  // the structure analysed once, refactorised twice
+      REQUIRE(shared.factorize(a, &pool));
+      CHECK((shared.solve(b, &pool).array() == x.array()).all());
+    }
+  }
+  // A singular block is reported from the pool with the serial message.
+  Eigen::MatrixXd d = m.dense;
+  const LocalBlock& k = m.blocks[17];
+  d.block(k.first_equation, k.first_unknown, k.size, k.size).setZero();
+  TaskPool pool(2);
+  CondensedLu lu(m.blocks, SparseLuBackend::kKlu);
+  CHECK_FALSE(lu.factorize(blocks_of(d, m.places), &pool));
+  CHECK(lu.message() == "a condensed block is singular to working precision");
 }
 
 TEST_CASE("condensed LU: another structure is analysed again, without a call to analyze") {

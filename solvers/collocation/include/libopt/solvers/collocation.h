@@ -42,6 +42,13 @@ struct CollocationOptions {
   int max_mesh_points = 20000;       // all phases together
   int max_refinements = 25;
   NewtonOptions newton;              // per mesh
+  // Threads evaluating the points and intervals (and, for four to six
+  // stages, condensing the intervals' blocks; the sparse factorisation
+  // runs on one). The caller's thread and threads − 1 workers; 0: one per
+  // hardware thread. Every value, iterate and mesh is the same, bit
+  // for bit, for any count: each point and interval is computed alone into
+  // its own place, and whatever sums over them sums in a fixed order.
+  int threads = 1;
   // Checks the options; on failure returns false and says why.
   bool validate(std::string* why) const;
 };
@@ -57,6 +64,7 @@ struct CollocationSummary {
   double max_residual = 0.0;        // final relative defect
   double boundary_residual = 0.0;   // max |g| at the solution
   double wall_time_s = 0.0;
+  int threads = 1;                  // CollocationOptions::threads resolved
   std::string brief_report() const;
   std::string full_report() const;
 };

@@ -20,6 +20,8 @@
 
 namespace libopt {
 
+class TaskPool;
+
 // `size` unknowns from first_unknown, eliminated with as many equations
 // from first_equation. They may appear in those equations and in coupled
 // ones (rows of no block), never in another block's; the block's
@@ -44,9 +46,14 @@ class CondensedLu {
   void analyze(const BlockSparseMatrix& a);
   // Dense block LUs and the sparse Schur complement's; false (with
   // message()) when a block or the complement is singular. A structure
-  // other than the analysed one (other blocks) is analysed first.
-  bool factorize(const BlockSparseMatrix& a);
-  Eigen::VectorXd solve(const Eigen::VectorXd& b) const;
+  // other than the analysed one (other blocks) is analysed first. With a
+  // pool, the blocks' LUs and Schur updates run on its threads; the
+  // updates are summed into the complement in block order, so the
+  // factors are the same, bit for bit, for any thread count.
+  bool factorize(const BlockSparseMatrix& a, TaskPool* pool = nullptr);
+  // A⁻¹ b from the last factorisation; with a pool, the blocks' parts run
+  // on its threads (the same result for any count). One solve at a time.
+  Eigen::VectorXd solve(const Eigen::VectorXd& b, TaskPool* pool = nullptr) const;
   const std::string& message() const { return message_; }
 
  private:

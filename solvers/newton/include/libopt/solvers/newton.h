@@ -85,7 +85,11 @@ struct NewtonSummary {
   int worst_equation = -1;       // index of max |F|
 };
 
-// Solves F(z) = 0 starting from z (overwritten by the last iterate).
-NewtonSummary solve_newton(NewtonSystem& system, Eigen::VectorXd& z, const NewtonOptions& options);
+// Solves F(z) = 0 starting from z (overwritten by the last iterate). With
+// a pool, the condensation of the local blocks runs on its threads (the
+// iterates are the same, bit for bit, for any thread count); the system
+// evaluates on whatever threads it was given.
+NewtonSummary solve_newton(NewtonSystem& system, Eigen::VectorXd& z, const NewtonOptions& options,
+                           TaskPool* pool = nullptr);
 
 }  // namespace libopt

@@ -1,7 +1,8 @@
 #pragma once
 // A fixed pool of std::threads for batches of independent tasks, shared by
 // the back-ends that evaluate in parallel (shooting's segments, the direct
-// transcription's points).
+// transcription's points, collocation's points and intervals, Newton's
+// condensed blocks).
 //
 //   TaskPool pool(threads);                  // the caller and threads − 1 workers
 //   pool.run(count, [&](int worker, int i) { ... });
@@ -18,6 +19,7 @@
 #include <exception>
 #include <memory>
 #include <mutex>
+#include <string>
 #include <thread>
 #include <type_traits>
 #include <vector>
@@ -58,11 +60,47 @@ class TaskPool {
   Call call_ = nullptr;
   int count_ = 0;
   std::atomic<int> next_{0};
-  int busy_ = 0;
-  unsigned generation_ = 0;
-  bool stop_ = false;
+  // Changed under mutex_ (for the condition variables) and read without it
+  // by threads that poll before they sleep (see task_pool.cc).
+  std::atomic<int> busy_{0};
+  std::atomic<unsigned> generation_{0};
+  std::atomic<bool> stop_{false};
   std::vector<std::exception_ptr> errors_;
 };
+
+// Runs task(worker, i, &error) -> bool for every i in [0, count): on
+// `pool`, or in order on the calling thread (worker 0) when it is null.
+// True when every task succeeded; else false, with *error the message of
+// the lowest failing index (whatever the thread count: a serial run stops
+// there, a parallel one finishes the others and keeps that one's).
+template <class F>
+bool run_checked(TaskPool* pool, int count, F&& task, std::string* error) {
+  if (!pool) {
+    for (int i = 0; i < count; ++i) {
+      std::string why;
+      if (!task(0, i, &why)) {
+        if (error) *error = std::move(why);
+        return false;
+      }
+    }
+    return true;
+  }
+  std::mutex mutex;
+  int lowest = count;
+  std::string message;
+  pool->run(count, [&](int worker, int i) {
+    std::string why;
+    if (task(worker, i, &why)) return;
+    std::lock_guard<std::mutex> lock(mutex);
+    if (i < lowest) {
+      lowest = i;
+      message = std::move(why);
+    }
+  });
+  if (lowest == count) return true;
+  if (error) *error = std::move(message);
+  return false;
+}
 
 // A thread-count option's value: 0 means std::thread::hardware_concurrency()
 // (1 where that is unknown); a positive count is kept.
