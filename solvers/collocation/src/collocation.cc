@@ -89,9 +89,9 @@ CollocationResult solve_collocation(const Mpbvp& problem, const MpbvpSolution& g
   const std::optional<LobattoTableau> tableau =
       stages > 3 ? std::optional<LobattoTableau>(stages) : std::nullopt;
   sum.threads = resolve_thread_count(options.threads);
-  std::optional<TaskPool> threads;  // one pool for every pass
-  if (sum.threads > 1) threads.emplace(sum.threads);
-  TaskPool* const pool = threads ? &*threads : nullptr;
+  // One pool for every pass, kept for this thread's next solve.
+  const std::shared_ptr<TaskPool> threads = sum.threads > 1 ? TaskPool::for_this_thread(sum.threads) : nullptr;
+  TaskPool* const pool = threads.get();
 
   MeshResiduals previous;  // of the last pass (none before the first)
   for (int pass = 0;; ++pass) {

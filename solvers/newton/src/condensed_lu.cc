@@ -22,6 +22,7 @@ struct CondensedLu::Impl {
   // and where −A_gl A_ll⁻¹ A_lg lands in S's values.
   struct Piece {
     std::vector<int> cols, rows, slots;
+    std::vector<int> matrix_blocks;  // the matrix blocks copied into A_ll, A_lg, A_gl
     // The update −A_gl A_ll⁻¹ A_lg through whichever side has fewer
     // right-hand sides: X = A_ll⁻¹ A_lg (one per coupled column) or, when
     // the block touches fewer coupled rows than columns (a collocation
@@ -44,6 +45,7 @@ struct CondensedLu::Impl {
     int first = 0;  // into column_offset
   };
   std::vector<Destination> destination;  // per matrix block
+  std::vector<int> coupled_blocks;       // the matrix blocks copied into S
   std::vector<int> column_offset;        // per matrix block column
   std::vector<BlockSparseMatrix::Block> analysed;  // the structure analysed
   Eigen::SparseMatrix<double> S;  // pattern fixed by analyze, values refilled
@@ -201,12 +203,14 @@ void CondensedLu::analyze(const BlockSparseMatrix& a) {
   std::fill(d.S.valuePtr(), d.S.valuePtr() + inner.size(), 0.0);
   // Each matrix block column's destination.
   d.column_offset.clear();
+  d.coupled_blocks.clear();
   for (size_t k = 0; k < mb.size(); ++k) {
     const BlockSparseMatrix::Block& b = mb[k];
     if (b.rows == 0 || b.cols == 0) continue;
     const int rb = d.row_block[b.row], cb = d.col_block[b.col];
     Impl::Destination& to = d.destination[k];
     to.first = static_cast<int>(d.column_offset.size());
+    if (rb >= 0 || cb >= 0) d.pieces[rb >= 0 ? rb : cb].matrix_blocks.push_back(static_cast<int>(k));
     if (rb >= 0 && cb >= 0) {
       const LocalBlock& l = d.blocks[rb];
       to.target = Impl::kLocal;
@@ -228,6 +232,7 @@ void CondensedLu::analyze(const BlockSparseMatrix& a) {
       for (int j = 0; j < b.cols; ++j) d.column_offset.push_back(q0 + rows * (b.col + j - l.first_unknown));
     } else {
       to.target = Impl::kS;
+      d.coupled_blocks.push_back(static_cast<int>(k));
       const int r0 = d.reduced_row[b.row];
       for (int j = 0; j < b.cols; ++j) {
         const int c = d.reduced_col[b.col + j];
@@ -262,33 +267,35 @@ bool CondensedLu::factorize(const BlockSparseMatrix& a, TaskPool* pool) {
   Impl& d = *impl_;
   if (!a.same_structure(d.n, d.analysed)) analyze(a);
   if (!d.valid) return false;  // message_ says why
-  for (Impl::Piece& p : d.pieces) {
-    p.A_ll.setZero();
-    p.A_lg.setZero();
-    p.A_gl.setZero();
-  }
-  double* S = d.S.valuePtr();
-  std::fill(S, S + d.S.nonZeros(), 0.0);
+  // Each matrix block's columns, added into their place: S's here, the
+  // local blocks' pieces each by its own task below (a worker then keeps
+  // in its cache the blocks it evaluated and the piece it factorises).
   const std::vector<BlockSparseMatrix::Block>& mb = a.blocks();
-  for (size_t k = 0; k < mb.size(); ++k) {
-    const Impl::Destination& to = d.destination[k];
-    double* base = nullptr;
-    switch (to.target) {
-      case Impl::kNone: continue;
-      case Impl::kS: base = S; break;
-      case Impl::kLocal: base = d.pieces[to.piece].A_ll.data(); break;
-      case Impl::kLocalCoupled: base = d.pieces[to.piece].A_lg.data(); break;
-      case Impl::kCoupledLocal: base = d.pieces[to.piece].A_gl.data(); break;
-    }
-    const BlockSparseMatrix::Block& b = mb[k];
+  auto add = [&](int k, double* base) {
+    const BlockSparseMatrix::Block& b = mb[static_cast<size_t>(k)];
+    const Impl::Destination& to = d.destination[static_cast<size_t>(k)];
     const double* v = a.values() + b.offset;
     for (int j = 0; j < b.cols; ++j) {
       double* column = base + d.column_offset[to.first + j];
       for (int i = 0; i < b.rows; ++i) column[i] += v[i + b.rows * j];
     }
-  }
+  };
+  double* S = d.S.valuePtr();
+  std::fill(S, S + d.S.nonZeros(), 0.0);
+  for (int k : d.coupled_blocks) add(k, S);
   auto eliminate = [&](int, int b, std::string* why) {
     Impl::Piece& p = d.pieces[static_cast<size_t>(b)];
+    p.A_ll.setZero();
+    p.A_lg.setZero();
+    p.A_gl.setZero();
+    for (int k : p.matrix_blocks) {
+      switch (d.destination[static_cast<size_t>(k)].target) {
+        case Impl::kLocal: add(k, p.A_ll.data()); break;
+        case Impl::kLocalCoupled: add(k, p.A_lg.data()); break;
+        case Impl::kCoupledLocal: add(k, p.A_gl.data()); break;
+        default: break;
+      }
+    }
     p.lu.compute(p.A_ll);
     // PartialPivLU does not report singularity: check the pivots.
     const auto pivots = p.lu.matrixLU().diagonal().cwiseAbs();

@@ -43,13 +43,19 @@ void TaskPool::drain(int worker) {
   void* const task = task_;
   const Call call = call_;
   const int count = count_;
-  for (int i = next_.fetch_add(1); i < count; i = next_.fetch_add(1)) {
+  auto one = [&](int i) {
     try {
       call(task, worker, i);
     } catch (...) {
       errors_[static_cast<size_t>(i)] = std::current_exception();  // own slot only
     }
+  };
+  if (split_) {
+    const long long n = count, t = threads();
+    for (int i = static_cast<int>(n * worker / t); i < static_cast<int>(n * (worker + 1) / t); ++i) one(i);
+    return;
   }
+  for (int i = next_.fetch_add(1); i < count; i = next_.fetch_add(1)) one(i);
 }
 
 void TaskPool::work(int worker) {
@@ -72,13 +78,14 @@ void TaskPool::work(int worker) {
   }
 }
 
-void TaskPool::run_erased(int count, void* task, Call call) {
+void TaskPool::run_erased(int count, void* task, Call call, bool split) {
   errors_.assign(static_cast<size_t>(std::max(count, 0)), nullptr);
   if (count <= 0) return;
   if (workers_.empty() || count == 1) {  // no hand-off for work the caller does alone
     task_ = task;
     call_ = call;
     count_ = count;
+    split_ = false;  // every index is the caller's
     next_.store(0);
     drain(0);
     task_ = nullptr;
@@ -88,6 +95,7 @@ void TaskPool::run_erased(int count, void* task, Call call) {
       task_ = task;
       call_ = call;
       count_ = count;
+      split_ = split;
       next_.store(0);
       busy_.store(static_cast<int>(workers_.size()));
       generation_.fetch_add(1, std::memory_order_release);
@@ -103,6 +111,15 @@ void TaskPool::run_erased(int count, void* task, Call call) {
   }
   for (auto& e : errors_)
     if (e) std::rethrow_exception(e);
+}
+
+std::shared_ptr<TaskPool> TaskPool::for_this_thread(int threads) {
+  thread_local std::shared_ptr<TaskPool> kept;
+  const bool idle = kept && kept.use_count() == 1;  // held by no caller
+  if (idle && kept->threads() == std::max(threads, 1)) return kept;
+  auto pool = std::make_shared<TaskPool>(threads);
+  if (!kept || idle) kept = pool;  // an idle pool of another count is replaced
+  return pool;
 }
 
 int resolve_thread_count(int requested) {

@@ -2,6 +2,7 @@
 // run_checked reports the failure of the lowest index on any thread count.
 #include <atomic>
 #include <chrono>
+#include <memory>
 #include <stdexcept>
 #include <string>
 #include <thread>
@@ -92,4 +93,46 @@ TEST_CASE("run_checked: the lowest failing index's message, serial or on a pool"
 TEST_CASE("resolve_thread_count: 0 is the hardware's count, a positive count is kept") {
   CHECK(resolve_thread_count(3) == 3);
   CHECK(resolve_thread_count(0) >= 1);
+}
+
+TEST_CASE("for_this_thread: one kept pool per thread, never shared with a caller still holding it") {
+  TaskPool* first = nullptr;
+  {
+    const std::shared_ptr<TaskPool> a = TaskPool::for_this_thread(2);
+    CHECK(a->threads() == 2);
+    first = a.get();
+    // Held by `a`: a nested caller gets its own pool.
+    const std::shared_ptr<TaskPool> nested = TaskPool::for_this_thread(2);
+    CHECK(nested.get() != first);
+    std::atomic<int> ran{0};
+    nested->run(8, [&](int, int) { ++ran; });
+    CHECK(ran == 8);
+  }
+  // Released: the next call on this thread gets the kept pool again.
+  CHECK(TaskPool::for_this_thread(2).get() == first);
+  // Another count replaces the idle kept pool; another thread keeps its own.
+  const std::shared_ptr<TaskPool> three = TaskPool::for_this_thread(3);
+  CHECK(three->threads() == 3);
+  TaskPool* elsewhere = nullptr;
+  std::thread([&] { elsewhere = TaskPool::for_this_thread(3).get(); }).join();
+  CHECK(elsewhere != three.get());
+  CHECK(TaskPool::for_this_thread(0)->threads() == 1);
+}
+
+TEST_CASE("run_split: each worker takes the same contiguous share at every run") {
+  TaskPool pool(3);
+  std::vector<int> owner(50, -1);
+  pool.run_split(50, [&](int worker, int i) { owner[static_cast<size_t>(i)] = worker; });
+  for (int w = 0; w < 3; ++w)  // shares [50 w / 3, 50 (w + 1) / 3): 16, 17 and 17 indices
+    for (int i = 50 * w / 3; i < 50 * (w + 1) / 3; ++i) CHECK(owner[static_cast<size_t>(i)] == w);
+  for (int run = 0; run < 20; ++run) {
+    std::atomic<bool> same{true};
+    pool.run_split(50, [&](int worker, int i) {
+      if (owner[static_cast<size_t>(i)] != worker) same = false;
+    });
+    CHECK(same);
+  }
+  int calls = 0;
+  pool.run_split(1, [&](int, int) { ++calls; });  // one task: the caller's alone
+  CHECK(calls == 1);
 }

@@ -36,20 +36,44 @@ class TaskPool {
 
   int threads() const { return static_cast<int>(workers_.size()) + 1; }
 
+  // A pool of `threads` (< 1: 1) for the calling thread, kept between
+  // calls: a sequence of solves on one thread (continuation steps, a
+  // sweep's points, a benchmark's repeats) starts its workers once, and
+  // they keep their caches and scratch memory. A kept pool that an earlier
+  // caller on this thread still holds (a solve inside a solve) is not
+  // shared: the call gets a pool of its own. The kept pool's workers end
+  // with the thread.
+  static std::shared_ptr<TaskPool> for_this_thread(int threads);
+
   // `task` is any callable task(int worker, int index), called through a
   // pointer (no std::function: a run allocates nothing once the pool has
   // seen `count`). If tasks throw, the exception of the lowest index is
   // rethrown here, after every task has finished.
   template <class F>
   void run(int count, F&& task) {
-    using Callable = std::remove_reference_t<F>;
-    run_erased(count, const_cast<void*>(static_cast<const void*>(std::addressof(task))),
-               [](void* f, int worker, int index) { (*static_cast<Callable*>(f))(worker, index); });
+    run_erased(count, erase(task), call_of(task), false);
+  }
+  // As run, but worker w takes the w-th of threads() contiguous shares of
+  // [0, count), the same at every run of that count: for tasks of even
+  // cost whose outputs the next run over the same indices reads (a mesh's
+  // points, then its intervals), which then finds them in its own core's
+  // cache rather than in the other's.
+  template <class F>
+  void run_split(int count, F&& task) {
+    run_erased(count, erase(task), call_of(task), true);
   }
 
  private:
   using Call = void (*)(void* task, int worker, int index);
-  void run_erased(int count, void* task, Call call);
+  template <class F>
+  static void* erase(F& task) {
+    return const_cast<void*>(static_cast<const void*>(std::addressof(task)));
+  }
+  template <class F>
+  static Call call_of(F&) {
+    return [](void* f, int worker, int index) { (*static_cast<std::remove_reference_t<F>*>(f))(worker, index); };
+  }
+  void run_erased(int count, void* task, Call call, bool split);
   void work(int worker);
   void drain(int worker);
 
@@ -59,6 +83,7 @@ class TaskPool {
   void* task_ = nullptr;
   Call call_ = nullptr;
   int count_ = 0;
+  bool split_ = false;
   std::atomic<int> next_{0};
   // Changed under mutex_ (for the condition variables) and read without it
   // by threads that poll before they sleep (see task_pool.cc).
@@ -69,7 +94,8 @@ class TaskPool {
 };
 
 // Runs task(worker, i, &error) -> bool for every i in [0, count): on
-// `pool`, or in order on the calling thread (worker 0) when it is null.
+// `pool` in contiguous shares (TaskPool::run_split), or in order on the
+// calling thread (worker 0) when it is null.
 // True when every task succeeded; else false, with *error the message of
 // the lowest failing index (whatever the thread count: a serial run stops
 // there, a parallel one finishes the others and keeps that one's).
@@ -88,7 +114,7 @@ bool run_checked(TaskPool* pool, int count, F&& task, std::string* error) {
   std::mutex mutex;
   int lowest = count;
   std::string message;
-  pool->run(count, [&](int worker, int i) {
+  pool->run_split(count, [&](int worker, int i) {
     std::string why;
     if (task(worker, i, &why)) return;
     std::lock_guard<std::mutex> lock(mutex);
