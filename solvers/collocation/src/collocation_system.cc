@@ -95,15 +95,9 @@ bool CollocationSystem::evaluate(const Eigen::VectorXd& z, Eigen::VectorXd& R, T
     }
   }
   // Boundary rows.
-  std::vector<Eigen::VectorXd> ya(N), yb(N);
-  for (int k = 0; k < N; ++k) {
-    const int d = problem_.dimension(k);
-    ya[k] = z.segment(offset_[k], d);
-    yb[k] = z.segment(offset_[k] + d * static_cast<int>(meshes_[k].size() - 1), d);
-  }
   Eigen::VectorXd g;
   BoundaryJacobian bj;
-  if (!problem_.boundary(ya, yb, P, g, jac ? &bj : nullptr, error)) return false;
+  if (!boundary_at_ends(problem_, layout_, z, g, jac ? &bj : nullptr, error)) return false;
   R.segment(boundary_offset_, g.size()) = g;
   if (jac) {
     for (int k = 0; k < N; ++k) {

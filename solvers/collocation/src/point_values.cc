@@ -62,6 +62,18 @@ bool slopes(const Mpbvp& problem, const PointLayout& l, const Eigen::VectorXd& z
   return run_checked(pool, first.back(), at_point, error);
 }
 
+bool boundary_at_ends(const Mpbvp& problem, const PointLayout& l, const Eigen::VectorXd& z, Eigen::VectorXd& g,
+                      BoundaryJacobian* bj, std::string* error) {
+  const int N = problem.num_phases();
+  std::vector<Eigen::VectorXd> ya(N), yb(N);
+  for (int k = 0; k < N; ++k) {
+    const int d = problem.dimension(k);
+    ya[k] = z.segment(l.offset[k], d);
+    yb[k] = z.segment(l.offset[k] + d * static_cast<int>(l.points[k].size() - 1), d);
+  }
+  return problem.boundary(ya, yb, z.tail(problem.num_parameters()), g, bj, error);
+}
+
 std::string point_unknown_name(const Mpbvp& problem, const PointLayout& l, int i, const char* what) {
   const int end = l.size - problem.num_parameters();
   if (i >= end) return problem.parameter_name(i - end);

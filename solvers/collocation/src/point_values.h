@@ -27,6 +27,10 @@ MpbvpSolution unpack(const Mpbvp& problem, const PointLayout& layout, const Eige
 // each into its own column); counts the evaluations.
 bool slopes(const Mpbvp& problem, const PointLayout& layout, const Eigen::VectorXd& z,
             std::vector<Eigen::MatrixXd>& F, int* evaluations, TaskPool* pool, std::string* error);
+// The boundary residual g at z's phase ends, and its Jacobian when `bj`
+// is set.
+bool boundary_at_ends(const Mpbvp& problem, const PointLayout& layout, const Eigen::VectorXd& z, Eigen::VectorXd& g,
+                      BoundaryJacobian* bj, std::string* error);
 // "y[i] at node j of phase k" for unknown i (what = "node"), the
 // parameter's name beyond the points.
 std::string point_unknown_name(const Mpbvp& problem, const PointLayout& layout, int i, const char* what);

@@ -128,15 +128,9 @@ bool StageSystem::evaluate(const Eigen::VectorXd& z, Eigen::VectorXd& R, BlockSp
   if (!run_checked(pool_, first_point_.back(), at_point, error)) return false;
   auto in_interval = [&](int, int g, std::string* why) { return assemble(intervals_[g], z, R, J, why); };
   if (!run_checked(pool_, static_cast<int>(intervals_.size()), in_interval, error)) return false;
-  std::vector<Eigen::VectorXd> ya(N), yb(N);
-  for (int k = 0; k < N; ++k) {
-    const int d = problem_.dimension(k);
-    ya[k] = z.segment(offset_[k], d);
-    yb[k] = z.segment(offset_[k] + d * static_cast<int>(points_[k].size() - 1), d);
-  }
   Eigen::VectorXd g;
   BoundaryJacobian bj;
-  if (!problem_.boundary(ya, yb, P, g, jac ? &bj : nullptr, error)) return false;
+  if (!boundary_at_ends(problem_, layout_, z, g, jac ? &bj : nullptr, error)) return false;
   R.segment(boundary_offset_, g.size()) = g;
   if (!jac) return true;
   // The boundary blocks follow the intervals' (the constructor's order).
