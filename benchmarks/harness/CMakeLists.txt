@@ -5,6 +5,7 @@ libopt_require("benchmark harness libopt_bench" libopt::riccati libopt::collocat
   libopt::direct libopt::solve libopt::nlopt libopt::stage_mass)
 add_executable(libopt_bench
   main.cc
+  core_latency.cc
   report.cc
   cases.cc
   solver_outcomes.cc

@@ -20,6 +20,7 @@
 #include <thread>
 
 #include "cases.h"
+#include "core_latency.h"
 #include "driver/cli.h"
 #include "driver/output.h"
 #include "libopt/freed_memory.h"
@@ -179,6 +180,10 @@ int main(int argc, char** argv) {
     const int warmup = quick ? 0 : 1;
     if (quick) repeat = std::min(repeat, 2);
     const std::vector<bench::Case> cases = selected(bench::all_cases(threads, quick), problems);
+    // Where the cores are (core_latency.h): a fact about this run's machine.
+    const double round_trip_ns = quick ? NAN : bench::core_round_trip_ns();
+    if (std::isfinite(round_trip_ns))
+      std::fprintf(stderr, "core-to-core round trip: %.0f ns\n", round_trip_ns);
     nlohmann::json rows = nlohmann::json::array();
     std::string csv = bench::csv_header();
     std::ostringstream failures;
@@ -202,6 +207,9 @@ int main(int argc, char** argv) {
                                     {"quick", quick},
                                     {"freed_memory_kept", kept.applied},
                                     {"hardware_threads", std::thread::hardware_concurrency()},
+                                    {"core_round_trip_ns", std::isfinite(round_trip_ns)
+                                                               ? nlohmann::json(round_trip_ns)
+                                                               : nlohmann::json()},
                                     {"results", rows}});
     files.add("results.csv", csv);
     files.commit();
