@@ -74,7 +74,7 @@ int position(const std::vector<int>& sorted, int value) {
 
 }  // namespace
 
-void CondensedLu::analyze(const BlockSparseMatrix& a) {
+void CondensedLu::analyze(const BlockSparseMatrix& a, TaskPool* pool) {
   Impl& d = *impl_;
   d.valid = false;
   d.n = a.size();
@@ -241,15 +241,17 @@ void CondensedLu::analyze(const BlockSparseMatrix& a) {
       }
     }
   }
-  for (size_t b = 0; b < d.blocks.size(); ++b) {
-    Impl::Piece& p = d.pieces[b];
-    const int s = d.blocks[b].size;
+  // Each piece's slots and matrices, by the worker that will factorise it
+  // (the same contiguous share: its memory is then in that worker's cache).
+  auto set_up = [&](int, int b, std::string*) {
+    Impl::Piece& p = d.pieces[static_cast<size_t>(b)];
+    const int s = d.blocks[static_cast<size_t>(b)].size;
     p.slots.clear();
     // Column-major, as update. A run of consecutive rows is consecutive in
     // S's column too: one bisection per run (a parameter's column holds
     // every row, and a walk from its top per block would cost blocks × rows).
     for (int c : p.cols)
-      for (const Range& r : runs[b]) {
+      for (const Range& r : runs[static_cast<size_t>(b)]) {
         const int at = static_cast<int>(
             std::lower_bound(inner.data() + outer[c], inner.data() + outer[c + 1], r.first) - inner.data());
         for (int i = 0; i < r.second - r.first; ++i) p.slots.push_back(at + i);
@@ -257,7 +259,9 @@ void CondensedLu::analyze(const BlockSparseMatrix& a) {
     p.A_ll.setZero(s, s);
     p.A_lg.setZero(s, static_cast<Eigen::Index>(p.cols.size()));
     p.A_gl.setZero(static_cast<Eigen::Index>(p.rows.size()), s);
-  }
+    return true;
+  };
+  run_checked(pool, static_cast<int>(d.blocks.size()), set_up, nullptr);
   d.sparse.analyze(d.S);
   d.valid = true;
   message_.clear();
@@ -265,7 +269,7 @@ void CondensedLu::analyze(const BlockSparseMatrix& a) {
 
 bool CondensedLu::factorize(const BlockSparseMatrix& a, TaskPool* pool) {
   Impl& d = *impl_;
-  if (!a.same_structure(d.n, d.analysed)) analyze(a);
+  if (!a.same_structure(d.n, d.analysed)) analyze(a, pool);
   if (!d.valid) return false;  // message_ says why
   // Each matrix block's columns, added into their place: S's here, the
   // local blocks' pieces each by its own task below (a worker then keeps

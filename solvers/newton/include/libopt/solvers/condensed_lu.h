@@ -42,8 +42,9 @@ class CondensedLu {
   // complement's pattern. Local blocks outside the matrix or overlapping
   // each other, and matrix blocks outside it, straddling a local block's
   // edge or tying a local block's unknowns to another's equations, are
-  // reported by the next factorize (false, with message()).
-  void analyze(const BlockSparseMatrix& a);
+  // reported by the next factorize (false, with message()). With a pool,
+  // the local blocks' part runs on its threads.
+  void analyze(const BlockSparseMatrix& a, TaskPool* pool = nullptr);
   // Dense block LUs and the sparse Schur complement's; false (with
   // message()) when a block or the complement is singular. A structure
   // other than the analysed one (other blocks) is analysed first. With a
