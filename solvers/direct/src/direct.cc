@@ -299,9 +299,9 @@ DirectResult solve_direct(const OcpProblem& problem, const std::vector<StateGues
   }
 
   sum.threads = resolve_thread_count(options.threads);
-  // One pool, and one timing of each kind of evaluation, for every mesh's
-  // Ipopt solve (none on one thread).
-  std::unique_ptr<TaskPool> pool = sum.threads > 1 ? std::make_unique<TaskPool>(sum.threads) : nullptr;
+  // One pool (kept for this thread's next solve), and one timing of each
+  // kind of evaluation, for every mesh's Ipopt solve (none on one thread).
+  const std::shared_ptr<TaskPool> pool = sum.threads > 1 ? TaskPool::for_this_thread(sum.threads) : nullptr;
   direct_internal::EvaluationPools pools;
   pools.first.pool = pools.hessian.pool = pool.get();
   IpoptRun run;
