@@ -56,6 +56,7 @@ std::string CollocationSummary::brief_report() const {
   s << "collocation: " << to_string(status) << ", " << mesh_points << " mesh points, "
     << newton_iterations << " Newton iterations, " << refinements << " refinements, residual "
     << max_residual << ", boundary " << boundary_residual << ", " << wall_time_s << " s";
+  if (threads > 1) s << " on " << threads << " threads";
   return s.str();
 }
 

@@ -93,6 +93,11 @@ int main() {
   std::cout << "  five-stage Lobatto: " << r5.summary.brief_report() << "\n";
   orbit_ok = orbit_ok && r5.summary.status == libopt::Status::kConverged &&
              std::abs(y5(0, y5.cols() - 1) - r_final) < 1e-6 && r5.summary.mesh_points < r.summary.mesh_points;
+  // On two threads: the same solution, bit for bit.
+  options.threads = 2;
+  const libopt::CollocationResult r5t = libopt::solve_collocation(bvp, bvp.make_guess({guess}), options);
+  std::cout << "  on two threads: " << r5t.summary.brief_report() << "\n";
+  orbit_ok = orbit_ok && r5t.summary.threads == 2 && r5t.solution.phases[0].y == y5;
 
   const libopt::OcpProblem launch = flat_earth_launch();
   const libopt::SolveResult one_call = libopt::solve(launch);
