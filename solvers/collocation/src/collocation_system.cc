@@ -1,7 +1,5 @@
 #include "collocation_system.h"
 
-#include <algorithm>
-
 namespace libopt::collocation {
 namespace {
 
@@ -18,24 +16,20 @@ void add_block(Triplets& t, int row, int col, const Eigen::MatrixXd& block) {
 CollocationSystem::CollocationSystem(const Mpbvp& problem, std::vector<Eigen::VectorXd> meshes, TaskPool* pool)
     : problem_(problem), meshes_(std::move(meshes)), pool_(pool) {
   int off = 0, rows = 0;
-  first_node_.push_back(0);
   for (int k = 0; k < problem.num_phases(); ++k) {
     offset_.push_back(off);
     const int M = static_cast<int>(meshes_[k].size());
-    for (Eigen::Index i = 0; i + 1 < M; ++i) {
-      intervals_.push_back({k, i});
-      interval_row_.push_back(rows + problem.dimension(k) * static_cast<int>(i));
-    }
+    for (Eigen::Index i = 0; i + 1 < M; ++i) interval_row_.push_back(rows + problem.dimension(k) * static_cast<int>(i));
     off += problem.dimension(k) * M;
     rows += problem.dimension(k) * (M - 1);
-    first_node_.push_back(first_node_.back() + M);
   }
-  nodes_.resize(static_cast<size_t>(first_node_.back()));
-  rows_.resize(intervals_.size());
   p_offset_ = off;
   size_ = off + problem.num_parameters();
   boundary_offset_ = rows;
   layout_ = lay_out(problem, meshes_);
+  intervals_ = intervals_of(meshes_);
+  nodes_.resize(static_cast<size_t>(layout_.num_points()));
+  rows_.resize(intervals_.size());
 }
 
 Eigen::VectorXd CollocationSystem::pack(const MpbvpSolution& s) const { return collocation::pack(problem_, layout_, s); }
@@ -71,15 +65,14 @@ bool CollocationSystem::evaluate(const Eigen::VectorXd& z, Eigen::VectorXd& R, T
   const bool jac = t != nullptr;
   // Every node's F, then every interval's midpoint and rows from them.
   auto at_node = [&](int, int q, std::string* why) {
-    const int k = static_cast<int>(std::upper_bound(first_node_.begin(), first_node_.end(), q) -
-                                   first_node_.begin()) - 1;
-    const int d = problem_.dimension(k), j = q - first_node_[k];
+    const int k = layout_.phase_of_point(q);
+    const int d = problem_.dimension(k), j = q - layout_.first_point[k];
     PointRhs& n = nodes_[static_cast<size_t>(q)];
     return problem_.rhs(k, meshes_[k](j), z.segment(offset_[k] + d * j, d), P, n.f, jac ? &n.f_y : nullptr,
                         jac ? &n.f_p : nullptr, why);
   };
-  rhs_evaluations_ += first_node_.back() + static_cast<int>(intervals_.size());
-  if (!run_checked(pool_, first_node_.back(), at_node, error)) return false;
+  rhs_evaluations_ += layout_.num_points() + static_cast<int>(intervals_.size());
+  if (!run_checked(pool_, layout_.num_points(), at_node, error)) return false;
   auto in_interval = [&](int, int g, std::string* why) {
     const auto [k, i] = intervals_[static_cast<size_t>(g)];
     return interval_rows(k, i, g, z, P, jac, R, why);
@@ -117,8 +110,8 @@ bool CollocationSystem::interval_rows(int k, Eigen::Index i, int g, const Eigen:
   const Eigen::VectorXd& tau = meshes_[k];
   const double h = tau(i + 1) - tau(i);
   auto y = [&](Eigen::Index j) { return z.segment(offset_[k] + d * j, d); };
-  const PointRhs& a = nodes_[static_cast<size_t>(first_node_[k] + i)];
-  const PointRhs& b = nodes_[static_cast<size_t>(first_node_[k] + i + 1)];
+  const PointRhs& a = nodes_[static_cast<size_t>(layout_.first_point[k] + i)];
+  const PointRhs& b = nodes_[static_cast<size_t>(layout_.first_point[k] + i + 1)];
   IntervalRows& out = rows_[static_cast<size_t>(g)];
   PointRhs& m = out.mid;
   out.y_mid = 0.5 * (y(i) + y(i + 1)) - h / 8.0 * (b.f - a.f);

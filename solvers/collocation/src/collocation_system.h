@@ -63,8 +63,7 @@ class CollocationSystem final : public NewtonSystem {
   // otherwise be allocated and page-faulted in anew every Newton step.
   std::vector<Eigen::Triplet<double>> triplets_;
   TaskPool* pool_;
-  std::vector<int> first_node_;                  // of each phase among all nodes
-  std::vector<std::pair<int, Eigen::Index>> intervals_;  // (phase, interval), all phases in turn
+  std::vector<IntervalIndex> intervals_;
   std::vector<int> interval_row_;                // each interval's first row
   std::vector<PointRhs> nodes_;                  // kept between evaluations
   std::vector<IntervalRows> rows_;

@@ -3,6 +3,7 @@
 // on the mesh, the defect per interval of its converged solution, the
 // refined meshes and the solution carried onto them by the formula's
 // interpolant. solve_collocation (collocation.cc) runs the passes.
+#include <algorithm>
 #include <memory>
 #include <string>
 #include <vector>
@@ -23,6 +24,14 @@ struct MeshResiduals {
   std::vector<Eigen::VectorXd> tau;        // per phase, the mesh
   std::vector<Eigen::VectorXd> rounding;   // per phase, per interval
 };
+
+// The largest of the intervals' defects, all phases (0 for none).
+inline double largest_defect(const std::vector<Eigen::VectorXd>& interval) {
+  double m = 0.0;
+  for (const Eigen::VectorXd& r : interval)
+    for (double v : r) m = std::max(m, v);
+  return m;
+}
 
 class MeshPass {
  public:

@@ -8,12 +8,25 @@ PointLayout lay_out(const Mpbvp& problem, std::vector<Eigen::VectorXd> points) {
   PointLayout l;
   l.points = std::move(points);
   int off = 0;
+  l.first_point.push_back(0);
   for (int k = 0; k < problem.num_phases(); ++k) {
     l.offset.push_back(off);
     off += problem.dimension(k) * static_cast<int>(l.points[k].size());
+    l.first_point.push_back(l.first_point.back() + static_cast<int>(l.points[k].size()));
   }
   l.size = off + problem.num_parameters();
   return l;
+}
+
+int PointLayout::phase_of_point(int q) const {
+  return static_cast<int>(std::upper_bound(first_point.begin(), first_point.end(), q) - first_point.begin()) - 1;
+}
+
+std::vector<IntervalIndex> intervals_of(const std::vector<Eigen::VectorXd>& meshes) {
+  std::vector<IntervalIndex> out;
+  for (size_t k = 0; k < meshes.size(); ++k)
+    for (Eigen::Index i = 0; i + 1 < meshes[k].size(); ++i) out.push_back({static_cast<int>(k), i});
+  return out;
 }
 
 Eigen::VectorXd pack(const Mpbvp& problem, const PointLayout& l, const MpbvpSolution& s) {
@@ -43,23 +56,19 @@ bool slopes(const Mpbvp& problem, const PointLayout& l, const Eigen::VectorXd& z
             int* evaluations, TaskPool* pool, std::string* error) {
   const Eigen::VectorXd P = z.tail(problem.num_parameters());
   F.resize(problem.num_phases());
-  std::vector<int> first{0};  // of each phase among all points
-  for (int k = 0; k < problem.num_phases(); ++k) {
-    F[k].resize(problem.dimension(k), l.points[k].size());
-    first.push_back(first.back() + static_cast<int>(l.points[k].size()));
-  }
-  std::vector<Eigen::VectorXd> f(static_cast<size_t>(pool ? pool->threads() : 1));  // per worker
+  for (int k = 0; k < problem.num_phases(); ++k) F[k].resize(problem.dimension(k), l.points[k].size());
+  std::vector<Eigen::VectorXd> f(static_cast<size_t>(workers_of(pool)));
   auto at_point = [&](int worker, int q, std::string* why) {
-    const int k = static_cast<int>(std::upper_bound(first.begin(), first.end(), q) - first.begin()) - 1;
-    const int d = problem.dimension(k), j = q - first[k];
+    const int k = l.phase_of_point(q);
+    const int d = problem.dimension(k), j = q - l.first_point[k];
     Eigen::VectorXd& fw = f[static_cast<size_t>(worker)];
     if (!problem.rhs(k, l.points[k](j), z.segment(l.offset[k] + d * j, d), P, fw, nullptr, nullptr, why))
       return false;
     F[k].col(j) = fw;
     return true;
   };
-  *evaluations += first.back();
-  return run_checked(pool, first.back(), at_point, error);
+  *evaluations += l.num_points();
+  return run_checked(pool, l.num_points(), at_point, error);
 }
 
 bool boundary_at_ends(const Mpbvp& problem, const PointLayout& l, const Eigen::VectorXd& z, Eigen::VectorXd& g,

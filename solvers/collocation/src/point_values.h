@@ -14,8 +14,23 @@ namespace libopt::collocation {
 struct PointLayout {
   std::vector<Eigen::VectorXd> points;  // per phase
   std::vector<int> offset;              // first unknown of each phase
+  // Every phase's first point among all points, all phases in turn (the
+  // index the parallel evaluations run over), and the count at the end.
+  std::vector<int> first_point;
   int size = 0;                         // all unknowns, parameters included
+  int num_points() const { return first_point.back(); }
+  // The phase of point q (0 ≤ q < num_points()); its index there is
+  // q − first_point[phase].
+  int phase_of_point(int q) const;
 };
+
+// An interval of a mesh: its phase and its index there.
+struct IntervalIndex {
+  int phase;
+  Eigen::Index index;
+};
+// Every interval of `meshes` (interval ends per phase), all phases in turn.
+std::vector<IntervalIndex> intervals_of(const std::vector<Eigen::VectorXd>& meshes);
 
 // Lays out `points` for `problem` (offsets and size).
 PointLayout lay_out(const Mpbvp& problem, std::vector<Eigen::VectorXd> points);

@@ -1,7 +1,6 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
-#include <utility>
 
 #include "collocation_system.h"
 #include "hermite.h"
@@ -26,15 +25,14 @@ bool estimate_residuals(const Mpbvp& problem, const MpbvpSolution& s,
   out.interval.resize(problem.num_phases());
   out.rounding.resize(problem.num_phases());
   out.tau.resize(problem.num_phases());
-  std::vector<std::pair<int, Eigen::Index>> intervals;  // (phase, interval), all phases in turn
   for (int k = 0; k < problem.num_phases(); ++k) {
     const Eigen::Index M = s.phases[k].tau.size();
     out.tau[k] = s.phases[k].tau;
     out.interval[k].resize(M - 1);
     out.rounding[k].resize(M - 1);
-    for (Eigen::Index i = 0; i + 1 < M; ++i) intervals.push_back({k, i});
   }
-  std::vector<Eigen::VectorXd> f(static_cast<size_t>(pool ? pool->threads() : 1));  // per worker
+  const std::vector<IntervalIndex> intervals = intervals_of(out.tau);
+  std::vector<Eigen::VectorXd> f(static_cast<size_t>(workers_of(pool)));
   // Each interval's defect into its own place (on the pool's threads).
   auto defect = [&](int worker, int g, std::string* why) {
     const auto [k, i] = intervals[static_cast<size_t>(g)];
@@ -59,9 +57,7 @@ bool estimate_residuals(const Mpbvp& problem, const MpbvpSolution& s,
   };
   *rhs_evaluations += 2 * static_cast<int>(intervals.size());
   if (!run_checked(pool, static_cast<int>(intervals.size()), defect, error)) return false;
-  out.max = 0.0;
-  for (const Eigen::VectorXd& r : out.interval)
-    for (double v : r) out.max = std::max(out.max, v);
+  out.max = largest_defect(out.interval);
   return true;
 }
 

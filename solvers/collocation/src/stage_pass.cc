@@ -1,6 +1,5 @@
 #include <algorithm>
 #include <cmath>
-#include <utility>
 
 #include "mesh_pass.h"
 #include "stage_system.h"
@@ -17,10 +16,7 @@ class StagePass final : public MeshPass {
  public:
   StagePass(const Mpbvp& problem, const LobattoTableau& tableau, const std::vector<Eigen::VectorXd>& meshes,
             TaskPool* pool)
-      : problem_(problem), tableau_(tableau), system_(problem, tableau, meshes, pool) {
-    for (int k = 0; k < problem.num_phases(); ++k)
-      for (Eigen::Index i = 0; i + 1 < meshes[k].size(); ++i) intervals_.push_back({k, i});
-  }
+      : problem_(problem), tableau_(tableau), system_(problem, tableau, meshes, pool), intervals_(intervals_of(meshes)) {}
   NewtonSystem& system() override { return system_; }
   Eigen::VectorXd pack(const MpbvpSolution& s) const override { return system_.pack(s); }
   MpbvpSolution unpack(const Eigen::VectorXd& z) const override { return system_.unpack(z); }
@@ -31,7 +27,7 @@ class StagePass final : public MeshPass {
     out.interval.resize(problem_.num_phases());
     for (int k = 0; k < problem_.num_phases(); ++k) out.interval[k].resize(system_.meshes()[k].size() - 1);
     TaskPool* pool = system_.pool();
-    std::vector<Scratch> scratch(static_cast<size_t>(pool ? pool->threads() : 1));  // per worker
+    std::vector<Scratch> scratch(static_cast<size_t>(workers_of(pool)));
     // Each interval's defect into its own place (on the pool's threads).
     auto defect = [&](int worker, int g, std::string* why) {
       const auto [k, i] = intervals_[static_cast<size_t>(g)];
@@ -49,9 +45,7 @@ class StagePass final : public MeshPass {
     };
     evaluations_ += static_cast<int>(intervals_.size()) * (s - 1);
     if (!run_checked(pool, static_cast<int>(intervals_.size()), defect, error)) return false;
-    out.max = 0.0;
-    for (const Eigen::VectorXd& r : out.interval)
-      for (double v : r) out.max = std::max(out.max, v);
+    out.max = largest_defect(out.interval);
     return true;
   }
   std::vector<Eigen::VectorXd> refine(const MeshResiduals& res, const MeshResiduals*, double tol) const override {
@@ -104,7 +98,7 @@ class StagePass final : public MeshPass {
     Eigen::VectorXd u, du, f;
   };
   StageSystem system_;
-  std::vector<std::pair<int, Eigen::Index>> intervals_;  // (phase, interval), all phases in turn
+  std::vector<IntervalIndex> intervals_;
   std::vector<Eigen::MatrixXd> F_;
   int evaluations_ = 0;
 };

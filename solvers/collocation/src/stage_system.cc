@@ -1,7 +1,5 @@
 #include "stage_system.h"
 
-#include <algorithm>
-
 namespace libopt::collocation {
 
 Eigen::VectorXd stage_points(const LobattoTableau& tableau, const Eigen::VectorXd& t) {
@@ -19,20 +17,18 @@ StageSystem::StageSystem(const Mpbvp& problem, const LobattoTableau& tableau, st
     : problem_(problem), tableau_(tableau), meshes_(std::move(meshes)), pool_(pool) {
   const int s = tableau_.stages();
   int off = 0, rows = 0;
-  first_point_.push_back(0);
   for (int k = 0; k < problem.num_phases(); ++k) {
     Eigen::VectorXd p = stage_points(tableau_, meshes_[k]);
     offset_.push_back(off);
     off += problem.dimension(k) * static_cast<int>(p.size());
     rows += problem.dimension(k) * static_cast<int>(p.size() - 1);
-    first_point_.push_back(first_point_.back() + static_cast<int>(p.size()));
     points_.push_back(std::move(p));
   }
   p_offset_ = off;
   size_ = off + problem.num_parameters();
   boundary_offset_ = rows;
   layout_ = lay_out(problem, points_);
-  f_.resize(static_cast<size_t>(first_point_.back()));
+  f_.resize(static_cast<size_t>(layout_.num_points()));
   f_y_.resize(f_.size());
   f_p_.resize(f_.size());
   // The Jacobian's blocks, in the order evaluate() fills them.
@@ -61,6 +57,7 @@ StageSystem::StageSystem(const Mpbvp& problem, const LobattoTableau& tableau, st
       block += (s - 1) * (s + (np > 0));
     }
   }
+  boundary_block_ = block;
   for (int k = 0; k < problem.num_phases(); ++k) {
     const int d = problem.dimension(k);
     structure_.add_block(row, offset_[k], nb, d);
@@ -118,14 +115,13 @@ bool StageSystem::evaluate(const Eigen::VectorXd& z, Eigen::VectorXd& R, BlockSp
   // Every point's F (each point once: an interval end serves both
   // intervals), then every interval's equations from them.
   auto at_point = [&](int, int q, std::string* why) {
-    const int k = static_cast<int>(std::upper_bound(first_point_.begin(), first_point_.end(), q) -
-                                   first_point_.begin()) - 1;
-    const int d = problem_.dimension(k), j = q - first_point_[k];
+    const int k = layout_.phase_of_point(q);
+    const int d = problem_.dimension(k), j = q - layout_.first_point[k];
     return problem_.rhs(k, points_[k](j), z.segment(offset_[k] + d * j, d), P, f_[q], jac ? &f_y_[q] : nullptr,
                         jac ? &f_p_[q] : nullptr, why);
   };
-  rhs_evaluations_ += first_point_.back();
-  if (!run_checked(pool_, first_point_.back(), at_point, error)) return false;
+  rhs_evaluations_ += layout_.num_points();
+  if (!run_checked(pool_, layout_.num_points(), at_point, error)) return false;
   auto in_interval = [&](int, int g, std::string* why) { return assemble(intervals_[g], z, R, J, why); };
   if (!run_checked(pool_, static_cast<int>(intervals_.size()), in_interval, error)) return false;
   Eigen::VectorXd g;
@@ -133,8 +129,7 @@ bool StageSystem::evaluate(const Eigen::VectorXd& z, Eigen::VectorXd& R, BlockSp
   if (!boundary_at_ends(problem_, layout_, z, g, jac ? &bj : nullptr, error)) return false;
   R.segment(boundary_offset_, g.size()) = g;
   if (!jac) return true;
-  // The boundary blocks follow the intervals' (the constructor's order).
-  int id = intervals_.empty() ? 0 : intervals_.back().block + (tableau_.stages() - 1) * (tableau_.stages() + (np > 0));
+  int id = boundary_block_;
   auto put = [&](const Eigen::MatrixXd& block) {
     Eigen::Map<Eigen::MatrixXd> to = J->block(id++);
     if (block.size() == 0) return true;  // no dependence: stays zero
@@ -156,7 +151,7 @@ bool StageSystem::assemble(const Interval& in, const Eigen::VectorXd& z, Eigen::
   const Eigen::MatrixXd& a = tableau_.a();
   const double h = meshes_[k](in.index + 1) - meshes_[k](in.index);
   const int first = in.index * (s - 1);     // its first point in the phase
-  const int q = first_point_[k] + first;    // and among all points
+  const int q = layout_.first_point[k] + first;  // and among all points
   auto y = [&](int l) { return z.segment(offset_[k] + d * (first + l), d); };
   auto shape = [&](const Eigen::MatrixXd& m, int cols) {
     if (m.rows() == d && m.cols() == cols) return true;

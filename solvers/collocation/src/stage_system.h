@@ -82,7 +82,7 @@ class StageSystem final : public NewtonSystem {
   BlockSparseMatrix structure_;  // the Jacobian's blocks, values zero
   TaskPool* pool_;
   std::vector<Interval> intervals_;
-  std::vector<int> first_point_;  // of each phase among all points
+  int boundary_block_ = 0;  // the first boundary block in structure_, after the intervals'
   // F, ∂F/∂y and ∂F/∂P at every point, all phases in turn (kept between
   // evaluations: no allocation once sized).
   std::vector<Eigen::VectorXd> f_;

@@ -93,6 +93,11 @@ class TaskPool {
   std::vector<std::exception_ptr> errors_;
 };
 
+// The worker indices a run on `pool` hands out, 0 … workers_of(pool) − 1
+// (null: the calling thread alone, worker 0): the size of per-worker
+// scratch.
+inline int workers_of(const TaskPool* pool) { return pool ? pool->threads() : 1; }
+
 // Runs task(worker, i, &error) -> bool for every i in [0, count): on
 // `pool` in contiguous shares (TaskPool::run_split), or in order on the
 // calling thread (worker 0) when it is null.
