@@ -47,7 +47,7 @@ bool CollocationOptions::validate(std::string* why) const {
   if (max_refinements < 0) return fail("max_refinements must be non-negative");
   if (newton.max_iterations < 1) return fail("newton.max_iterations must be positive");
   if (!(newton.tolerance > 0)) return fail("newton.tolerance must be positive");
-  if (threads < 0) return fail("threads must be 0 (one per hardware thread) or positive");
+  if (threads < 0 || threads > 1024) return fail("threads must lie in [0, 1024] (0: one per hardware thread)");
   return true;
 }
 

@@ -77,11 +77,13 @@ TEST_CASE("two phases, a jump and free parameters: the same solution on 1 and 2 
   require_identical(one, two);
 }
 
-TEST_CASE("a negative thread count is invalid input") {
+TEST_CASE("a negative or absurd thread count is invalid input, not a crash") {
   IndirectMpbvp bvp(orbit_raising::make_problem());
   CollocationOptions options;
-  options.threads = -1;
-  const CollocationResult r = solve_collocation(bvp, testing::orbit_cold_guess(bvp), options);
-  CHECK(r.summary.status == Status::kInvalidInput);
-  CHECK_THAT(r.summary.message, Catch::Contains("threads"));
+  for (int threads : {-1, 100000}) {
+    options.threads = threads;
+    const CollocationResult r = solve_collocation(bvp, testing::orbit_cold_guess(bvp), options);
+    CHECK(r.summary.status == Status::kInvalidInput);
+    CHECK_THAT(r.summary.message, Catch::Contains("threads must lie in [0, 1024]"));
+  }
 }

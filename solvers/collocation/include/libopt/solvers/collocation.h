@@ -45,7 +45,7 @@ struct CollocationOptions {
   // Threads evaluating the points and intervals (and, for four to six
   // stages, condensing the intervals' blocks; the sparse factorisation
   // runs on one). The caller's thread and threads − 1 workers; 0: one per
-  // hardware thread. Every value, iterate and mesh is the same, bit
+  // hardware thread; at most 1024. Every value, iterate and mesh is the same, bit
   // for bit, for any count: each point and interval is computed alone into
   // its own place, and whatever sums over them sums in a fixed order.
   int threads = 1;
